@@ -1,0 +1,147 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_NONLOCAL_SMOOTHING_PARAMETERS_H
+#define CGAL_NONLOCAL_SMOOTHING_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <cstddef>
+
+namespace CGAL {
+namespace Nonlocal_smoothing {
+
+/// \ingroup PkgNonlocalSmoothingRef
+/// How similar-patch sets evolve over iterations (Section "Iteration Schemes" of the paper).
+enum class Iteration_scheme
+{
+  /// Scheme 1: descriptors and similar sets are recomputed on the updated points at every iteration.
+  RECOMPUTE_SIMILAR_PATCHES = 1,
+  /// Scheme 2: the similar sets found in the first iteration are reused by the later ones
+  /// (patches, canonical frames and flips are still recomputed on the updated points).
+  REUSE_FIRST_SEARCH = 2
+};
+
+/// \ingroup PkgNonlocalSmoothingRef
+/// How the signs of the canonical frames of two similar patches are made to agree.
+enum class Frame_orientation
+{
+  /// The paper: each candidate patch is flipped by the one of the 8 axis reflections that
+  /// minimises the octant sub-patch PCA offset \f$\sigma_i\f$.
+  OCTANT_FLIPS,
+  /// Normal axes oriented consistently over the whole cloud by minimum-spanning-tree propagation
+  /// (as `CGAL::mst_orient_normals()`), tangent axes fixed by the patch's principal direction.
+  MST_PROPAGATION
+};
+
+/// \ingroup PkgNonlocalSmoothingRef
+/// What "similar" means.
+enum class Descriptor
+{
+  /// The paper: the three singular values of the RPCA low-rank part of the centred patch.
+  RPCA_SINGULAR_VALUES,
+  /// A sign-aware height field of the patch over its oriented tangent plane, sampled on rings.
+  HEIGHT_RINGS
+};
+
+/// \ingroup PkgNonlocalSmoothingRef
+/// How the aligned central points of the similar patches move the query point.
+enum class Update_rule
+{
+  /// The paper: the mean of the aligned central points in canonical space, mapped back and
+  /// added to the patch mean.
+  CANONICAL_MEAN,
+  /// Move only along the oriented normal, by the non-local mean of the similar patches'
+  /// centre heights.
+  NORMAL_HEIGHT
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal_np {
+
+// One enum type per tag, as CGAL does in `CGAL::internal_np`: the enum type is the lookup key.
+enum number_of_neighbors_t { number_of_neighbors };
+enum similarity_threshold_t { similarity_threshold };
+enum iteration_scheme_t { iteration_scheme };
+enum rpca_traits_t { rpca_traits };
+enum maximum_similar_patches_t { maximum_similar_patches };
+enum frame_orientation_t { frame_orientation };
+enum descriptor_t { descriptor };
+enum update_rule_t { update_rule };
+
+} // namespace internal_np
+/// \endcond
+
+namespace parameters {
+
+/// \cond SKIP_IN_MANUAL
+namespace detail {
+
+// Appends every parameter of `b` on top of `a`, keeping `b`'s order. A parameter pack is a chain
+// `Named_function_parameters<T, Tag, Base>` whose innermost `Base` is `internal_np::No_property`.
+template <typename A, typename T, typename Tag>
+Named_function_parameters<T, Tag, A>
+append(const A& a, const Named_function_parameters<T, Tag, CGAL::internal_np::No_property>& b)
+{
+  return Named_function_parameters<T, Tag, A>(b.v, a);
+}
+
+template <typename A, typename T, typename Tag, typename Base>
+auto append(const A& a, const Named_function_parameters<T, Tag, Base>& b)
+{
+  auto inner = append(a, static_cast<const Base&>(b));
+  return Named_function_parameters<T, Tag, decltype(inner)>(b.v, inner);
+}
+
+} // namespace detail
+/// \endcond
+
+/// \ingroup PkgNonlocalSmoothingRef
+/// Concatenates named-parameter packs, so that this package's parameters (which CGAL 5.5's
+/// `Named_function_parameters` cannot chain as members) combine with CGAL's:
+/// `combine(CGAL::parameters::point_map(pm).number_of_iterations(2), similarity_threshold(0.02))`.
+template <typename NP>
+const NP& combine(const NP& np) { return np; }
+
+template <typename NP1, typename NP2, typename... NPs>
+auto combine(const NP1& np1, const NP2& np2, const NPs&... nps)
+{
+  return combine(detail::append(np1, np2), nps...);
+}
+
+#define CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(TAG)                                          \
+  template <typename T>                                                                      \
+  Named_function_parameters<T, internal_np::TAG##_t> TAG(const T& t)                         \
+  {                                                                                          \
+    return Named_function_parameters<T, internal_np::TAG##_t>(t);                            \
+  }                                                                                          \
+  template <typename T, typename NP_T, typename NP_Tag, typename NP_Base>                    \
+  Named_function_parameters<T, internal_np::TAG##_t, Named_function_parameters<NP_T, NP_Tag, NP_Base> > \
+  TAG(const T& t, const Named_function_parameters<NP_T, NP_Tag, NP_Base>& base)              \
+  {                                                                                          \
+    return Named_function_parameters<T, internal_np::TAG##_t,                                \
+                                     Named_function_parameters<NP_T, NP_Tag, NP_Base> >(t, base); \
+  }
+
+/// \name Parameters of this package
+/// Each function has a second overload taking an existing pack as last argument and appending
+/// to it; the result can then be chained with CGAL's member functions, e.g.
+/// `similarity_threshold(0.02).number_of_iterations(2).point_map(pm)`.
+/// @{
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(number_of_neighbors)
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(similarity_threshold)
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(iteration_scheme)
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(rpca_traits)
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(maximum_similar_patches)
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(frame_orientation)
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(descriptor)
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(update_rule)
+/// @}
+
+#undef CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER
+
+} // namespace parameters
+} // namespace Nonlocal_smoothing
+} // namespace CGAL
+
+#endif // CGAL_NONLOCAL_SMOOTHING_PARAMETERS_H

@@ -1,0 +1,58 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_NONLOCAL_SMOOTHING_STATISTICS_H
+#define CGAL_NONLOCAL_SMOOTHING_STATISTICS_H
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Nonlocal_smoothing {
+
+/// \ingroup PkgNonlocalSmoothingRef
+/// Wall-clock seconds spent in each stage of one iteration.
+struct Stage_times
+{
+  double neighbors = 0;     ///< k-nearest-neighbour patches
+  double descriptors = 0;   ///< RPCA and singular values (0 when a search is reused)
+  double frames = 0;        ///< canonical frames and octant sub-patch PCA
+  double search_index = 0;  ///< building the descriptor-space KD-tree
+  double update = 0;        ///< similar-patch queries, flip choices and averaging
+  double total() const { return neighbors + descriptors + frames + search_index + update; }
+};
+
+/// \ingroup PkgNonlocalSmoothingRef
+/// What one iteration did; distances are in the units of the input.
+struct Iteration_statistics
+{
+  double mean_similar_patches = 0;        ///< mean of \f$|T_i|\f$ (the point itself included)
+  std::size_t min_similar_patches = 0;    ///< minimum of \f$|T_i|\f$
+  std::size_t max_similar_patches = 0;    ///< maximum of \f$|T_i|\f$
+  double mean_displacement = 0;           ///< mean distance a point moved
+  double max_displacement = 0;            ///< largest distance a point moved
+  Stage_times times;
+};
+
+/// \ingroup PkgNonlocalSmoothingRef
+/// Returned by `CGAL::nonlocal_position_smooth_point_set()`, to tune the threshold and follow the run.
+struct Statistics
+{
+  std::size_t number_of_points = 0;
+  std::size_t number_of_neighbors = 0;   ///< \f$K\f$ actually used
+  double similarity_threshold = 0;        ///< \f$\theta\f$ actually used, in the normalised frame
+  double bounding_box_diagonal = 0;       ///< length of the input's bounding-box diagonal (the unit of \f$\theta\f$)
+  std::size_t iterations_done = 0;        ///< completed iterations
+  bool interrupted = false;               ///< the callback asked to stop; the points were left unchanged
+  std::vector<Iteration_statistics> iterations; ///< one entry per completed iteration
+
+  /// Mean similar-patch count of the first iteration (0 if none ran).
+  double mean_similar_patches() const { return iterations.empty() ? 0. : iterations.front().mean_similar_patches; }
+  /// Mean displacement of all iterations together: mean distance between input and output positions.
+  double mean_displacement = 0;
+};
+
+} // namespace Nonlocal_smoothing
+} // namespace CGAL
+
+#endif // CGAL_NONLOCAL_SMOOTHING_STATISTICS_H
