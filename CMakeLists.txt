@@ -63,6 +63,11 @@ if(EXISTS ${NONLOCAL_CGAL_DATA_ARCHIVE} AND NOT EXISTS ${NONLOCAL_DATA_DIR}/data
 endif()
 set(NONLOCAL_MESH_DIR ${NONLOCAL_DATA_DIR}/data/meshes)
 
+# Test/benchmark/tool support code (sampling, noise, metrics): not installed.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/support/CMakeLists.txt)
+  add_subdirectory(support)
+endif()
+
 foreach(_sub test examples benchmark tools)
   string(TOUPPER ${_sub} _SUB)
   if(_sub STREQUAL "test")
