@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""Checks that the demo plugin smoothed a noisy cube made by make_noisy_cube.py.
+
+Fails (exit 1) unless: both files are XYZ point sets with the same number of points, all
+coordinates finite, the points moved (mean displacement above --min-displacement bounding-box
+diagonals), and the result is not farther from the cube's surface than the input.
+Standard library only.
+"""
+import argparse
+import math
+import sys
+
+
+def read_xyz(path):
+    points = []
+    with open(path) as f:
+        for number, line in enumerate(f, 1):
+            fields = line.split()
+            if not fields or fields[0].startswith("#"):
+                continue
+            if len(fields) not in (3, 6):
+                raise ValueError("%s:%d: expected 3 or 6 numbers" % (path, number))
+            points.append(tuple(float(v) for v in fields[:3]))
+    return points
+
+
+def distance_to_cube(p):
+    # Distance from p to the surface of [-0.5, 0.5]^3.
+    q = [abs(c) - 0.5 for c in p]
+    outside = math.sqrt(sum(max(c, 0.0) ** 2 for c in q))
+    inside = min(max(q[0], q[1], q[2]), 0.0)
+    return outside + abs(inside)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("input")
+    parser.add_argument("result")
+    parser.add_argument("--min-displacement", type=float, default=1e-4)
+    args = parser.parse_args()
+
+    try:
+        before, after = read_xyz(args.input), read_xyz(args.result)
+    except (OSError, ValueError) as e:
+        print("FAIL: %s" % e)
+        return 1
+    if not before or len(before) != len(after):
+        print("FAIL: %d input points, %d result points" % (len(before), len(after)))
+        return 1
+    if not all(math.isfinite(c) for p in after for c in p):
+        print("FAIL: non-finite coordinates in the result")
+        return 1
+
+    lo = [min(p[i] for p in before) for i in range(3)]
+    hi = [max(p[i] for p in before) for i in range(3)]
+    diagonal = math.dist(lo, hi)
+    moved = [math.dist(a, b) for a, b in zip(before, after)]
+    mean_moved = sum(moved) / len(moved) / diagonal
+    d_before = sum(map(distance_to_cube, before)) / len(before) / diagonal
+    d_after = sum(map(distance_to_cube, after)) / len(after) / diagonal
+    print("points: %d" % len(before))
+    print("mean displacement: %.3g bbox diagonals (max %.3g), %d of %d points moved"
+          % (mean_moved, max(moved) / diagonal, sum(m > 0 for m in moved), len(moved)))
+    print("mean distance to the cube surface: input %.3g, result %.3g bbox diagonals"
+          % (d_before, d_after))
+    if mean_moved < args.min_displacement:
+        print("FAIL: the points did not move")
+        return 1
+    if d_after > d_before:
+        print("FAIL: the result is farther from the surface than the input")
+        return 1
+    print("OK")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
