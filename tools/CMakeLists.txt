@@ -1,0 +1,32 @@
+# The nonlocal_smooth command-line tool, the helpers of the main job, and their tests.
+
+# Everything but the algorithm call: small and quick to compile, shared with the unit tests.
+add_library(nonlocal_smooth_cli STATIC
+  src/options.cpp
+  src/point_set_io.cpp
+  src/progress.cpp
+  src/interrupt.cpp)
+target_include_directories(nonlocal_smooth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(nonlocal_smooth_cli PUBLIC CGAL::CGAL)
+target_compile_definitions(nonlocal_smooth_cli PRIVATE NONLOCAL_SMOOTH_VERSION="${PROJECT_VERSION}")
+
+# The two instantiations of the algorithm are in separate files so that they compile in parallel.
+add_executable(nonlocal_smooth
+  src/nonlocal_smooth.cpp
+  src/smooth.cpp
+  src/smooth_sequential.cpp
+  src/smooth_parallel.cpp)
+target_link_libraries(nonlocal_smooth PRIVATE nonlocal_smooth_cli CGAL_nonlocal_smoothing)
+install(TARGETS nonlocal_smooth RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The main job's helpers (tools/main_job.sh): not installed.
+if(TARGET nonlocal_support)
+  add_executable(make_default_input src/make_default_input.cpp)
+  target_link_libraries(make_default_input PRIVATE nonlocal_smooth_cli nonlocal_support)
+  add_executable(evaluate_smoothing src/evaluate_smoothing.cpp)
+  target_link_libraries(evaluate_smoothing PRIVATE nonlocal_smooth_cli nonlocal_support)
+endif()
+
+if(NONLOCAL_BUILD_TESTS)
+  add_subdirectory(test)
+endif()

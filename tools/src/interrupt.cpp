@@ -1,0 +1,46 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#include "interrupt.h"
+#include "point_set_io.h"
+
+#include <atomic>
+#include <csignal>
+
+#include <unistd.h>
+
+namespace nonlocal_smooth_tool {
+namespace {
+
+std::atomic<bool> g_interrupted(false);
+static_assert(std::atomic<bool>::is_always_lock_free, "the flag is set in a signal handler");
+
+extern "C" void on_interrupt(int)
+{
+  if(g_interrupted.exchange(true))
+  {
+    // Only async-signal-safe calls here.
+    const char* temp = temporary_file_being_written();
+    if(temp[0] != '\0')
+      ::unlink(temp);
+    static const char message[] = "\nnonlocal_smooth: interrupted, output not written\n";
+    (void)!::write(2, message, sizeof(message) - 1);
+    ::_exit(130);
+  }
+}
+
+} // namespace
+
+void install_interrupt_handler()
+{
+  struct sigaction action = {};
+  action.sa_handler = on_interrupt;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+bool interrupt_requested() { return g_interrupted.load(); }
+
+} // namespace nonlocal_smooth_tool

@@ -1,0 +1,17 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_NONLOCAL_SMOOTH_TOOL_INTERRUPT_H
+#define CGAL_NONLOCAL_SMOOTH_TOOL_INTERRUPT_H
+
+namespace nonlocal_smooth_tool {
+
+// Ctrl-C (SIGINT) and SIGTERM only set a flag the first time, so that the algorithm's callback can
+// stop it and the tool can exit cleanly; a second signal removes the temporary output file, if
+// any, and exits at once with code 130.
+void install_interrupt_handler();
+bool interrupt_requested();
+
+} // namespace nonlocal_smooth_tool
+
+#endif // CGAL_NONLOCAL_SMOOTH_TOOL_INTERRUPT_H

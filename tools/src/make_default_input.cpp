@@ -1,0 +1,70 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+// make_default_input MESH OUTDIR [POINTS NOISE SEED]: the main job's input. Samples MESH uniformly by
+// area, moves the sample and the mesh to the frame where the sample has its centroid at the origin
+// and a unit bounding-box diagonal, and adds Gaussian noise of standard deviation NOISE (a fraction
+// of that diagonal). Writes OUTDIR/clean.xyz, OUTDIR/noisy.xyz and OUTDIR/mesh.off (normalised).
+// The same arguments give the same files on every machine.
+
+#include "point_set_io.h"
+
+#include <CGAL/Nonlocal_smoothing/support/mesh_sampling.h>
+#include <CGAL/IO/polygon_mesh_io.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+
+namespace S = CGAL::Nonlocal_smoothing::support;
+namespace T = nonlocal_smooth_tool;
+
+namespace {
+
+void write_xyz(const std::string& path, const std::vector<S::Point_3>& points)
+{
+  T::Point_set ps;
+  for(const S::Point_3& p : points)
+    ps.insert(p);
+  T::write_point_set_file_atomically(path, ps, T::File_format::XYZ, false, "");
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if(argc != 3 && argc != 6)
+  {
+    std::cerr << "usage: make_default_input MESH OUTDIR [POINTS NOISE SEED]" << std::endl;
+    return 2;
+  }
+  try
+  {
+    const std::string mesh_path = argv[1], dir = argv[2];
+    const std::size_t n = argc == 6 ? std::strtoul(argv[3], nullptr, 10) : 20000;
+    const double noise = argc == 6 ? std::strtod(argv[4], nullptr) : 0.01;
+    const unsigned int seed = argc == 6 ? unsigned(std::strtoul(argv[5], nullptr, 10)) : 1;
+    if(n < 100 || !(noise >= 0))
+      throw std::invalid_argument("POINTS must be >= 100 and NOISE >= 0");
+
+    S::Surface_mesh mesh = S::read_mesh(mesh_path);
+    std::vector<S::Point_3> clean = S::sample_mesh(mesh, n, seed);
+    S::normalize(clean, mesh);
+    std::vector<S::Point_3> noisy = clean;
+    S::add_gaussian_noise(noisy, noise, seed);
+
+    write_xyz(dir + "/clean.xyz", clean);
+    write_xyz(dir + "/noisy.xyz", noisy);
+    if(!CGAL::IO::write_polygon_mesh(dir + "/mesh.off", mesh, CGAL::parameters::stream_precision(17)))
+      throw std::runtime_error("cannot write " + dir + "/mesh.off");
+    std::cout << "make_default_input: " << n << " points on " << mesh_path << ", noise " << noise
+              << " of the bounding-box diagonal, seed " << seed << " -> " << dir << "/{clean,noisy}.xyz, "
+              << dir << "/mesh.off" << std::endl;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "make_default_input: error: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}

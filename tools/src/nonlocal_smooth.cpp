@@ -1,0 +1,336 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+// nonlocal_smooth INPUT OUTPUT [options]: the command-line front end of
+// CGAL::nonlocal_position_smooth_point_set(). See `nonlocal_smooth --help` and tools/README.md.
+
+#include "interrupt.h"
+#include "options.h"
+#include "point_set_io.h"
+#include "progress.h"
+#include "smooth.h"
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace T = nonlocal_smooth_tool;
+namespace NL = CGAL::Nonlocal_smoothing;
+
+namespace {
+
+constexpr int exit_runtime_error = 1;
+constexpr int exit_usage_error = 2;
+constexpr int exit_interrupted = 130;
+
+struct Runtime_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+struct Interrupted {};
+
+std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
+
+std::string join(const std::vector<std::string>& v)
+{
+  std::string s;
+  for(const std::string& x : v)
+    s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+void warn(const T::Options& o, const std::string& message)
+{
+  if(!o.quiet)
+    std::cerr << "nonlocal_smooth: warning: " << message << std::endl;
+}
+
+T::Smoothing_settings settings_from(const T::Options& o)
+{
+  T::Smoothing_settings s;
+  s.neighbors = o.neighbors;
+  s.threshold = o.threshold;
+  s.radius = o.radius;
+  s.iterations = o.iterations;
+  if(o.scheme)
+    s.scheme = *o.scheme == 1 ? NL::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES : NL::Iteration_scheme::REUSE_FIRST_SEARCH;
+  s.max_similar = o.max_similar;
+  s.sequential = o.sequential;
+  s.threads = o.threads;
+
+  const bool overrides = o.descriptor || o.frame || o.update;
+  if(o.variant == std::string("default") && overrides)
+    throw T::Usage_error("--descriptor, --frame and --update modify --variant paper, not --variant default");
+  if(o.variant == std::string("paper") || overrides)
+  {
+    T::Smoothing_settings::Variant v = T::paper_variant();
+    if(o.descriptor)
+      v.descriptor = *o.descriptor == "rpca" ? NL::Descriptor::RPCA_SINGULAR_VALUES : NL::Descriptor::HEIGHT_RINGS;
+    if(o.frame)
+      v.frame = *o.frame == "octant-flips" ? NL::Frame_orientation::OCTANT_FLIPS : NL::Frame_orientation::MST_PROPAGATION;
+    if(o.update)
+      v.update = *o.update == "canonical-mean" ? NL::Update_rule::CANONICAL_MEAN : NL::Update_rule::NORMAL_HEIGHT;
+    s.variant = v;
+  }
+  return s;
+}
+
+std::string variant_name(const T::Smoothing_settings& s)
+{
+  if(!s.variant)
+    return "library default";
+  const T::Smoothing_settings::Variant p = T::paper_variant();
+  if(s.variant->descriptor == p.descriptor && s.variant->frame == p.frame && s.variant->update == p.update)
+    return "paper";
+  return std::string(s.variant->descriptor == NL::Descriptor::RPCA_SINGULAR_VALUES ? "rpca" : "height-rings") + " / " +
+         (s.variant->frame == NL::Frame_orientation::OCTANT_FLIPS ? "octant-flips" : "mst") + " / " +
+         (s.variant->update == NL::Update_rule::CANONICAL_MEAN ? "canonical-mean" : "normal-height");
+}
+
+std::string directory_of(const std::string& path)
+{
+  const std::size_t slash = path.find_last_of('/');
+  if(slash == std::string::npos)
+    return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// Everything that can be decided before reading the input, so that a mistake costs nothing.
+void check_paths(const T::Options& o)
+{
+  const auto in_format = T::format_from_path(o.input);
+  if(!in_format)
+    throw T::Usage_error("INPUT " + in_quotes(o.input) + ": unsupported extension (use .ply, .xyz, .pwn or .off)");
+  const auto out_format = T::format_from_path(o.output);
+  if(!out_format)
+    throw T::Usage_error("OUTPUT " + in_quotes(o.output) + ": unsupported extension (use .ply, .xyz, .pwn or .off)");
+  if(o.ply_encoding != T::Ply_encoding::FOLLOW_INPUT && *out_format != T::File_format::PLY)
+    throw T::Usage_error("--binary and --ascii apply to PLY output only");
+
+  struct stat in_st, out_st;
+  const bool in_exists = ::stat(o.input.c_str(), &in_st) == 0;
+  const bool out_exists = ::stat(o.output.c_str(), &out_st) == 0;
+  const bool same = in_exists && out_exists && in_st.st_dev == out_st.st_dev && in_st.st_ino == out_st.st_ino;
+  if(o.in_place)
+  {
+    if(!same && in_exists)
+      throw T::Usage_error("--in-place: OUTPUT must be omitted or be INPUT");
+  }
+  else if(same)
+    throw T::Usage_error("OUTPUT " + in_quotes(o.output) + " is the INPUT file; use --in-place to replace it");
+  else if(out_exists && S_ISDIR(out_st.st_mode))
+    throw T::Usage_error("OUTPUT " + in_quotes(o.output) + " is a directory");
+  else if(out_exists && !o.force)
+    throw T::Usage_error("OUTPUT " + in_quotes(o.output) + " exists; use --force to overwrite it");
+
+  const std::string dir = directory_of(o.output);
+  struct stat dir_st;
+  if(::stat(dir.c_str(), &dir_st) != 0 || !S_ISDIR(dir_st.st_mode))
+    throw Runtime_error("cannot write " + in_quotes(o.output) + ": directory " + in_quotes(dir) + " does not exist");
+  if(::access(dir.c_str(), W_OK) != 0)
+    throw Runtime_error("cannot write " + in_quotes(o.output) + ": directory " + in_quotes(dir) + " is not writable");
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+void print_summary(std::ostream& os, const T::Options& o, const T::Smoothing_settings& s, const NL::Statistics& st,
+                   double read_seconds, double write_seconds, double total_seconds)
+{
+  NL::Stage_times t;
+  for(const NL::Iteration_statistics& it : st.iterations)
+  {
+    t.neighbors += it.times.neighbors;
+    t.descriptors += it.times.descriptors;
+    t.frames += it.times.frames;
+    t.search_index += it.times.search_index;
+    t.update += it.times.update;
+  }
+  std::ostringstream threads;
+  if(s.sequential || !T::parallel_available())
+    threads << "sequential";
+  else if(s.threads)
+    threads << "at most " << *s.threads << " threads";
+  else
+    threads << "parallel";
+
+  os << std::setprecision(4);
+  os << "nonlocal_smooth: " << o.input << " -> " << o.output << "\n"
+     << "  points                 " << st.number_of_points << "\n"
+     << "  parameters             K = " << st.number_of_neighbors << ", theta = " << st.similarity_threshold
+     << ", iterations = " << st.iterations_done << ", scheme = "
+     << (s.scheme == NL::Iteration_scheme::REUSE_FIRST_SEARCH ? 2 : 1);
+  if(s.radius && *s.radius > 0)
+    os << ", radius = " << *s.radius;
+  if(s.max_similar && *s.max_similar > 0)
+    os << ", max similar = " << *s.max_similar;
+  os << ", variant = " << variant_name(s) << ", " << threads.str() << "\n";
+  os << std::fixed << std::setprecision(3)
+     << "  time (s)               read " << read_seconds << ", neighbors " << t.neighbors << ", descriptors "
+     << t.descriptors << ", frames " << t.frames << ", search index " << t.search_index << ", update " << t.update
+     << ", write " << write_seconds << ", total " << total_seconds << "\n";
+  os << std::defaultfloat << std::setprecision(4) << "  mean similar patches   ";
+  for(std::size_t i = 0; i < st.iterations.size(); ++i)
+    os << (i ? ", " : "") << st.iterations[i].mean_similar_patches << " (iteration " << i + 1 << ", min "
+       << st.iterations[i].min_similar_patches << ", max " << st.iterations[i].max_similar_patches << ")";
+  os << "\n  mean displacement      " << st.mean_displacement << " (input units; "
+     << 100. * st.mean_displacement / st.bounding_box_diagonal << "% of the bounding-box diagonal "
+     << st.bounding_box_diagonal << ")\n";
+  os << std::flush;
+}
+
+int run(const std::vector<std::string>& args)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const T::Options o = T::parse_options(args);
+  if(o.help)
+  {
+    std::cout << T::usage_text();
+    return 0;
+  }
+  if(o.version)
+  {
+    std::cout << T::version_text() << std::endl;
+    return 0;
+  }
+  const T::Smoothing_settings settings = settings_from(o);
+  check_paths(o);
+  T::install_interrupt_handler();
+
+  T::Progress_reporter progress(std::cerr, !o.quiet, T::Progress_reporter::is_terminal(2));
+
+  // Reading.
+  progress.begin("reading");
+  T::Point_set points;
+  const T::Read_info info = T::read_point_set_file(o.input, points);
+  progress.end();
+  const double read_seconds = seconds_since(start);
+  if(T::interrupt_requested())
+    throw Interrupted();
+
+  const T::File_format out_format = *T::format_from_path(o.output);
+  if(!info.dropped.empty())
+  {
+    if(o.in_place)
+      throw Runtime_error("INPUT " + in_quotes(o.input) + " also holds " + join(info.dropped) +
+                          ", which cannot be kept; write to a new file instead of --in-place");
+    warn(o, "not kept from the input: " + join(info.dropped));
+  }
+  const std::vector<std::string> lost = T::properties_not_storable(points, out_format);
+  if(!lost.empty())
+    warn(o, std::string(T::format_name(out_format)) + " output cannot store the properties " + join(lost) +
+              "; use .ply to keep them");
+  if(out_format == T::File_format::PWN && !points.has_normal_map())
+    throw Runtime_error("OUTPUT " + in_quotes(o.output) + ": PWN needs normals and the input has none; use .xyz or .ply");
+
+  if(points.size() == 0)
+    throw Runtime_error("INPUT " + in_quotes(o.input) + " has no points");
+  const std::size_t k = settings.neighbors ? *settings.neighbors : T::default_number_of_neighbors(points.size());
+  if(points.size() <= k)
+    throw Runtime_error("INPUT " + in_quotes(o.input) + " has " + std::to_string(points.size()) +
+                        " points, too few for K = " + std::to_string(k) + " (at least " + std::to_string(k + 1) +
+                        " needed; lower --neighbors)");
+
+  // Smoothing.
+  // Test hook: behave as if Ctrl-C was pressed as soon as the algorithm reports progress.
+  const bool test_interrupt = std::getenv("NONLOCAL_SMOOTH_TEST_INTERRUPT") != nullptr;
+  std::function<bool(double)> callback = [&](double f) {
+    if(test_interrupt && !T::interrupt_requested())
+      std::raise(SIGINT);
+    progress.update(f);
+    return !T::interrupt_requested();
+  };
+  progress.begin("smoothing");
+  NL::Statistics stats;
+  try
+  {
+    stats = T::smooth(points, settings, callback);
+  }
+  catch(const std::invalid_argument& e)
+  {
+    progress.end(false);
+    throw Runtime_error(e.what());
+  }
+  if(stats.interrupted || T::interrupt_requested())
+  {
+    progress.end(false);
+    throw Interrupted();
+  }
+  progress.end();
+
+  // Writing.
+  const auto write_start = std::chrono::steady_clock::now();
+  bool binary = true;
+  if(o.ply_encoding == T::Ply_encoding::ASCII)
+    binary = false;
+  else if(o.ply_encoding == T::Ply_encoding::FOLLOW_INPUT && info.format == T::File_format::PLY)
+    binary = info.ply_binary;
+  progress.begin("writing");
+  try
+  {
+    T::write_point_set_file_atomically(o.output, points, out_format, binary, info.ply_comments,
+                                       [] { return T::interrupt_requested(); });
+  }
+  catch(const T::Write_cancelled&)
+  {
+    progress.end(false);
+    throw Interrupted();
+  }
+  progress.end();
+  const double write_seconds = seconds_since(write_start);
+
+  if(!o.quiet)
+    print_summary(std::cout, o, settings, stats, read_seconds, write_seconds, seconds_since(start));
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try
+  {
+    return run(args);
+  }
+  catch(const T::Usage_error& e)
+  {
+    std::cerr << "nonlocal_smooth: error: " << e.what() << std::endl;
+    return exit_usage_error;
+  }
+  catch(const Interrupted&)
+  {
+    std::cerr << "nonlocal_smooth: interrupted, output not written" << std::endl;
+    return exit_interrupted;
+  }
+  catch(const T::Io_error& e)
+  {
+    std::cerr << "nonlocal_smooth: error: " << e.what() << std::endl;
+    return exit_runtime_error;
+  }
+  catch(const Runtime_error& e)
+  {
+    std::cerr << "nonlocal_smooth: error: " << e.what() << std::endl;
+    return exit_runtime_error;
+  }
+  catch(const std::bad_alloc&)
+  {
+    std::cerr << "nonlocal_smooth: error: out of memory" << std::endl;
+    return exit_runtime_error;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "nonlocal_smooth: error: " << e.what() << std::endl;
+    return exit_runtime_error;
+  }
+}

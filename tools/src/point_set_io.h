@@ -1,0 +1,72 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_NONLOCAL_SMOOTH_TOOL_POINT_SET_IO_H
+#define CGAL_NONLOCAL_SMOOTH_TOOL_POINT_SET_IO_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Point_set_3.h>
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace nonlocal_smooth_tool {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point_3 = Kernel::Point_3;
+using Vector_3 = Kernel::Vector_3;
+using Point_set = CGAL::Point_set_3<Point_3, Vector_3>;
+
+// A file that cannot be read, parsed or written: the tool prints the message and exits with code 1.
+struct Io_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+enum class File_format { PLY, XYZ, PWN, OFF };
+
+// From the extension, any letter case; empty if unsupported.
+std::optional<File_format> format_from_path(const std::string& path);
+const char* format_name(File_format f);
+
+// What was read besides the points, to write the result the same way.
+struct Read_info
+{
+  File_format format = File_format::PLY;
+  bool ply_binary = false;
+  std::string ply_comments;
+  std::vector<std::string> dropped;   // parts of the input that cannot be kept (PLY faces, ...)
+};
+
+// Reads any supported format into `points` (which must be empty). Per-point properties become
+// property maps of `points`: PLY properties under their own name and type, extra XYZ/PWN columns
+// as double maps "column_<n>" (1-based), OFF vertex colours as double maps red/green/blue[/alpha].
+// Throws Io_error for a missing, unreadable or malformed file and for non-finite coordinates.
+Read_info read_point_set_file(const std::string& path, Point_set& points);
+
+// Names of the properties of `points` that `format` cannot store (they would be lost).
+std::vector<std::string> properties_not_storable(const Point_set& points, File_format format);
+
+// Writes `points` to `os` in `format`. Doubles are written with 17 significant digits, so text
+// round trips are exact. Returns false if the stream failed.
+bool write_point_set_stream(std::ostream& os, const Point_set& points, File_format format,
+                            bool ply_binary, const std::string& ply_comments);
+
+// Writes to a temporary file in the directory of `path`, then renames it onto `path`, so `path`
+// either keeps its old content or gets the complete new one. Throws Io_error on failure, after
+// removing the temporary file. If `cancelled` returns true once the file is written, the temporary
+// file is removed and Write_cancelled is thrown instead of renaming.
+struct Write_cancelled {};
+void write_point_set_file_atomically(const std::string& path, const Point_set& points, File_format format,
+                                     bool ply_binary, const std::string& ply_comments,
+                                     const std::function<bool()>& cancelled = {});
+
+// The temporary file being written, or empty: lets a signal handler remove it.
+const char* temporary_file_being_written();
+
+} // namespace nonlocal_smooth_tool
+
+#endif // CGAL_NONLOCAL_SMOOTH_TOOL_POINT_SET_IO_H

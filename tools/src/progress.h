@@ -1,0 +1,45 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_NONLOCAL_SMOOTH_TOOL_PROGRESS_H
+#define CGAL_NONLOCAL_SMOOTH_TOOL_PROGRESS_H
+
+#include <chrono>
+#include <mutex>
+#include <ostream>
+#include <string>
+
+namespace nonlocal_smooth_tool {
+
+// Stage name and percentage on one stream. On a terminal one line is redrawn in place; otherwise
+// (a log file, a pipe) a plain line is printed every 10%, so logs stay short and readable.
+class Progress_reporter
+{
+public:
+  Progress_reporter(std::ostream& os, bool enabled, bool terminal);
+  ~Progress_reporter();
+
+  void begin(const std::string& stage);
+  // Thread-safe; a call that finds another one in progress is skipped (the next one redraws).
+  void update(double fraction);
+  // Ends the current stage line; `ok` = false leaves it as it was ("smoothing  42% interrupted").
+  void end(bool ok = true);
+
+  static bool is_terminal(int fd);
+
+private:
+  void draw(int percent);
+
+  std::ostream& m_os;
+  bool m_enabled;
+  bool m_terminal;
+  bool m_active = false;
+  std::string m_stage;
+  int m_last_percent = -1;
+  std::chrono::steady_clock::time_point m_start;
+  std::mutex m_mutex;
+};
+
+} // namespace nonlocal_smooth_tool
+
+#endif // CGAL_NONLOCAL_SMOOTH_TOOL_PROGRESS_H

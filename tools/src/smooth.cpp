@@ -1,0 +1,41 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#include "smooth.h"
+
+#include <CGAL/nonlocal_position_smooth_point_set.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
+#include <memory>
+
+namespace nonlocal_smooth_tool {
+
+Smoothing_settings::Variant paper_variant()
+{
+  return {CGAL::Nonlocal_smoothing::Descriptor::RPCA_SINGULAR_VALUES,
+          CGAL::Nonlocal_smoothing::Frame_orientation::OCTANT_FLIPS,
+          CGAL::Nonlocal_smoothing::Update_rule::CANONICAL_MEAN};
+}
+
+std::size_t default_number_of_neighbors(std::size_t n)
+{
+  return CGAL::Point_set_processing_3::internal::Nonlocal_smoothing::default_number_of_neighbors(n);
+}
+
+CGAL::Nonlocal_smoothing::Statistics smooth(Point_set& points, const Smoothing_settings& settings,
+                                            const std::function<bool(double)>& callback)
+{
+  if(settings.sequential)
+    return smooth_sequential(points, settings, callback);
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> limit;
+  if(settings.threads)
+    limit.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, *settings.threads));
+#endif
+  return smooth_parallel(points, settings, callback);
+}
+
+} // namespace nonlocal_smooth_tool

@@ -1,0 +1,27 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#include "smooth_impl.h"
+
+namespace nonlocal_smooth_tool {
+
+bool parallel_available()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return true;
+#else
+  return false;
+#endif
+}
+
+CGAL::Nonlocal_smoothing::Statistics smooth_parallel(Point_set& points, const Smoothing_settings& settings,
+                                                     const std::function<bool(double)>& callback)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return smooth_with<CGAL::Parallel_tag>(points, settings, callback);
+#else
+  return smooth_sequential(points, settings, callback);
+#endif
+}
+
+} // namespace nonlocal_smooth_tool

@@ -1,0 +1,14 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#include "smooth_impl.h"
+
+namespace nonlocal_smooth_tool {
+
+CGAL::Nonlocal_smoothing::Statistics smooth_sequential(Point_set& points, const Smoothing_settings& settings,
+                                                       const std::function<bool(double)>& callback)
+{
+  return smooth_with<CGAL::Sequential_tag>(points, settings, callback);
+}
+
+} // namespace nonlocal_smooth_tool
