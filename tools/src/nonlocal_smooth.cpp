@@ -258,7 +258,7 @@ int run(const std::vector<std::string>& args)
   }
   catch(const std::invalid_argument& e)
   {
-    progress.end(false);
+    progress.abandon();
     throw Runtime_error(e.what());
   }
   if(stats.interrupted || T::interrupt_requested())

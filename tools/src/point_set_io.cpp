@@ -124,7 +124,7 @@ void read_xyz(const std::string& path, const char* format, std::istream& in, Poi
     if(first_data_line)
     {
       first_data_line = false;
-      if(tokens.size() == 1 && line_number == 1 && tokens[0].find_first_not_of("0123456789") == std::string::npos)
+      if(tokens.size() == 1 && tokens[0].find_first_not_of("0123456789") == std::string::npos)
       {
         first_data_line = true;   // the optional point count
         continue;

@@ -19,8 +19,17 @@ Progress_reporter::Progress_reporter(std::ostream& os, bool enabled, bool termin
 
 Progress_reporter::~Progress_reporter()
 {
-  if(m_active)
-    end(false);
+  abandon();
+}
+
+void Progress_reporter::abandon()
+{
+  std::lock_guard<std::mutex> lock(m_mutex);
+  if(!m_active)
+    return;
+  m_active = false;
+  if(m_enabled && m_terminal)
+    m_os << "\r\033[K" << std::flush;
 }
 
 bool Progress_reporter::is_terminal(int fd) { return ::isatty(fd) == 1; }
@@ -36,8 +45,6 @@ void Progress_reporter::begin(const std::string& stage)
     return;
   if(m_terminal)
     draw(0);
-  else
-    m_os << stage << "..." << std::endl;
 }
 
 void Progress_reporter::update(double fraction)
@@ -86,7 +93,7 @@ void Progress_reporter::end(bool ok)
       draw(100);
     m_os << (ok ? "  " : "  interrupted ") << s.str() << std::endl;
   }
-  else
+  else if(m_last_percent >= 0)
     m_os << m_stage << (ok ? " done, " : " interrupted, ") << s.str() << std::endl;
 }
 

@@ -12,7 +12,8 @@
 namespace nonlocal_smooth_tool {
 
 // Stage name and percentage on one stream. On a terminal one line is redrawn in place; otherwise
-// (a log file, a pipe) a plain line is printed every 10%, so logs stay short and readable.
+// (a log file, a pipe) a plain line is printed every 10%, so logs stay short and readable, and
+// stages without percentages (reading, writing) print nothing: an error is then the only line.
 class Progress_reporter
 {
 public:
@@ -24,6 +25,8 @@ public:
   void update(double fraction);
   // Ends the current stage line; `ok` = false leaves it as it was ("smoothing  42% interrupted").
   void end(bool ok = true);
+  // Ends the current stage without a word (an error message follows); also done by the destructor.
+  void abandon();
 
   static bool is_terminal(int fd);
 

@@ -1,0 +1,16 @@
+# Tests of the nonlocal_smooth tool: fast (a few hundred points, small K), deterministic.
+
+# The top level enables testing only when test/ exists; do it here too, as support/ does.
+enable_testing()
+
+add_executable(test_tool_units test_tool_units.cpp)
+target_link_libraries(test_tool_units PRIVATE nonlocal_smooth_cli)
+set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+add_test(NAME tool_units COMMAND sh -c
+         "rm -rf '${_work}/units' && mkdir -p '${_work}/units' && exec '$<TARGET_FILE:test_tool_units>' '${_work}/units'")
+
+foreach(_case help ply_properties ply_encoding text_formats bad_input bad_options overwrite in_place
+              interrupt summary variants threads)
+  add_test(NAME tool_cli_${_case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:nonlocal_smooth> ${_work}/cli ${_case})
+endforeach()

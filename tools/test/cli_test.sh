@@ -1,0 +1,278 @@
+#!/usr/bin/env bash
+# End-to-end tests of nonlocal_smooth: cli_test.sh TOOL WORKDIR CASE
+# Small deterministic inputs (300 points on a cube, K = 10), so every case takes well under a second.
+set -u
+TOOL=$1
+WORK=$2
+CASE=$3
+rm -rf "$WORK/$CASE"
+mkdir -p "$WORK/$CASE"
+cd "$WORK/$CASE" || exit 1
+
+fail() { echo "FAIL [$CASE]: $*" >&2; exit 1; }
+
+# Runs the tool; sets RC, OUT (stdout) and ERR (stderr).
+run() {
+  "$TOOL" "$@" >stdout.txt 2>stderr.txt
+  RC=$?
+  OUT=$(cat stdout.txt)
+  ERR=$(cat stderr.txt)
+}
+
+expect_rc() { [ "$RC" -eq "$1" ] || fail "exit code $RC, expected $1; stderr: $ERR"; }
+expect_err() { grep -q -- "$1" stderr.txt || fail "stderr does not contain '$1': $ERR"; }
+expect_one_line_error() {
+  [ "$(wc -l < stderr.txt)" -eq 1 ] || fail "expected a one-line error, got: $ERR"
+  expect_err "^nonlocal_smooth: error: "
+}
+# Usage: expect_failure CODE MESSAGE ARGS...
+expect_failure() {
+  local code=$1 msg=$2
+  shift 2
+  run "$@"
+  expect_rc "$code"
+  expect_one_line_error
+  expect_err "$msg"
+}
+no_temp_files() {
+  if ls -a | grep -q 'nonlocal-tmp'; then fail "temporary file left: $(ls -a)"; fi
+}
+
+# 300 points on the faces of a cube (sharp edges), jittered deterministically.
+make_points() {
+  awk -v mode="$1" 'BEGIN {
+    for (i = 0; i < 300; ++i) {
+      f = i % 6; u = (i * 0.6180339887) % 1; v = (i * 0.7548776662 + 0.5) % 1;
+      u = 2 * u - 1; v = 2 * v - 1; w = 0.01 * sin(i * 12.9898);
+      if (f == 0) { x = 1 + w; y = u; z = v; nx = 1; ny = 0; nz = 0 }
+      if (f == 1) { x = -1 + w; y = u; z = v; nx = -1; ny = 0; nz = 0 }
+      if (f == 2) { x = u; y = 1 + w; z = v; nx = 0; ny = 1; nz = 0 }
+      if (f == 3) { x = u; y = -1 + w; z = v; nx = 0; ny = -1; nz = 0 }
+      if (f == 4) { x = u; y = v; z = 1 + w; nx = 0; ny = 0; nz = 1 }
+      if (f == 5) { x = u; y = v; z = -1 + w; nx = 0; ny = 0; nz = -1 }
+      if (mode == "xyz") printf "%.9f %.9f %.9f\n", x, y, z
+      else if (mode == "pwn") printf "%.9f %.9f %.9f %g %g %g\n", x, y, z, nx, ny, nz
+      else if (mode == "extra") printf "%.9f %.9f %.9f %g %g %g %d %.3f\n", x, y, z, nx, ny, nz, i, i / 7
+      else if (mode == "ply") printf "%.9f %.9f %.9f %g %g %g %d %d %d %.6f %d\n", x, y, z, nx, ny, nz, (i * 7) % 256, (i * 13) % 256, (i * 29) % 256, i / 3, i * 1000 - 150000
+    }
+  }'
+}
+make_ply() {
+  printf 'ply\nformat ascii 1.0\ncomment test input\nelement vertex 300\nproperty double x\nproperty double y\nproperty double z\n'
+  printf 'property float nx\nproperty float ny\nproperty float nz\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n'
+  printf 'property float intensity\nproperty int label\nend_header\n'
+  make_points ply
+}
+make_inputs() {
+  make_points xyz > in.xyz
+  make_points pwn > in.pwn
+  make_points extra > extra.xyz
+  { printf 'OFF\n300 0 0\n'; make_points xyz; } > in.off
+  make_ply > in.ply
+}
+
+# The named vertex properties of an ASCII PLY file, one line per vertex, in the order asked.
+ply_columns() {
+  local file=$1
+  shift
+  awk -v names="$*" 'BEGIN { n = split(names, want, " ") }
+    body { line = ""; for (i = 1; i <= n; ++i) line = line (i > 1 ? " " : "") $(col[want[i]]); print line; next }
+    /^property/ && !/^property list/ { col[$3] = ++ncol }
+    /^end_header/ { body = 1; for (i = 1; i <= n; ++i) if (!(want[i] in col)) { print "missing " want[i]; exit 1 } }' "$file"
+}
+PLY_PROPS="x y z nx ny nz red green blue intensity label"
+# Compares columns FROM..TO of two whitespace-separated files numerically (relative 1e-6).
+same_columns() {
+  awk -v from="$3" -v to="$4" 'NR == FNR { line[FNR] = $0; n = FNR; next }
+    { split(line[FNR], a); for (c = from; c <= to; ++c) { d = a[c] - $c; s = (a[c] < 0 ? -a[c] : a[c]) + 1e-300;
+        if ((d < 0 ? -d : d) > 1e-6 * s + 1e-12) { print "line " FNR " column " c ": " a[c] " vs " $c; bad = 1; exit } } }
+    END { if (!bad && FNR != n) { print "line counts differ"; bad = 1 } exit bad }' "$1" "$2"
+}
+# At least one coordinate moved.
+coordinates_changed() {
+  awk 'NR == FNR { line[FNR] = $0; next } { split(line[FNR], a); if (a[1] != $1 || a[2] != $2 || a[3] != $3) moved = 1 }
+       END { exit !moved }' "$1" "$2"
+}
+
+make_inputs
+SMALL=(-k 10 --theta 0.05)
+
+case "$CASE" in
+help)
+  run --help; expect_rc 0
+  echo "$OUT" | grep -q "^Usage: nonlocal_smooth INPUT OUTPUT" || fail "no usage line"
+  for o in --neighbors --threshold --iterations --scheme --max-similar --sequential --threads --variant \
+           --in-place --force --quiet --binary --ascii --version; do
+    echo "$OUT" | grep -q -- "$o" || fail "--help does not mention $o"
+  done
+  run --version; expect_rc 0
+  echo "$OUT" | grep -q "^nonlocal_smooth [0-9]" || fail "bad version: $OUT"
+  run; expect_rc 2; expect_one_line_error
+  ;;
+ply_properties)
+  run "${SMALL[@]}" in.ply out.ply; expect_rc 0
+  head -2 out.ply | grep -q "format ascii" || fail "ASCII input did not give ASCII output"
+  for p in nx red green blue intensity label; do grep -q "^property [a-z]* $p\$" out.ply || fail "property $p lost"; done
+  grep -q "^comment test input" out.ply || fail "comment lost"
+  ply_columns in.ply $PLY_PROPS > a.txt; ply_columns out.ply $PLY_PROPS > b.txt
+  same_columns a.txt b.txt 4 11 || fail "per-point properties changed"
+  coordinates_changed a.txt b.txt || fail "no point moved"
+  ;;
+ply_encoding)
+  run "${SMALL[@]}" --binary in.ply bin.ply; expect_rc 0
+  head -2 bin.ply | grep -q "format binary_little_endian" || fail "--binary ignored"
+  run "${SMALL[@]}" bin.ply bin2.ply; expect_rc 0
+  head -2 bin2.ply | grep -q "format binary_little_endian" || fail "binary input did not give binary output"
+  run "${SMALL[@]}" --ascii bin.ply ascii.ply; expect_rc 0
+  head -2 ascii.ply | grep -q "format ascii" || fail "--ascii ignored"
+  ply_columns in.ply $PLY_PROPS > a.txt; ply_columns ascii.ply $PLY_PROPS > b.txt
+  same_columns a.txt b.txt 4 11 || fail "properties changed through binary PLY"
+  run "${SMALL[@]}" in.xyz fromxyz.ply; expect_rc 0
+  head -2 fromxyz.ply | grep -q "format binary" || fail "non-PLY input should give binary PLY by default"
+  expect_failure 2 "apply to PLY output only" "${SMALL[@]}" --binary in.ply out.xyz
+  ;;
+text_formats)
+  run "${SMALL[@]}" in.xyz out.xyz; expect_rc 0
+  [ "$(wc -l < out.xyz)" -eq 300 ] || fail "XYZ output has $(wc -l < out.xyz) lines"
+  coordinates_changed in.xyz out.xyz || fail "no point moved (XYZ)"
+  run "${SMALL[@]}" in.pwn out.pwn; expect_rc 0
+  same_columns in.pwn out.pwn 4 6 || fail "PWN normals changed"
+  run "${SMALL[@]}" extra.xyz extra_out.xyz; expect_rc 0
+  same_columns extra.xyz extra_out.xyz 4 8 || fail "extra XYZ columns lost"
+  run "${SMALL[@]}" in.off out.off; expect_rc 0
+  head -2 out.off | tr '\n' ' ' | grep -q "^OFF 300 0 0" || fail "bad OFF header"
+  run "${SMALL[@]}" IN_UPPER.XYZ 2>/dev/null; cp in.xyz UPPER.XYZ
+  run "${SMALL[@]}" UPPER.XYZ upper_out.Ply; expect_rc 0
+  # Cross-format: properties the output format cannot store are reported, not silently lost.
+  run "${SMALL[@]}" in.ply lossy.xyz; expect_rc 0
+  expect_err "warning: XYZ output cannot store the properties red, green, blue, intensity, label"
+  run "${SMALL[@]}" -q in.ply lossy2.xyz; expect_rc 0
+  [ ! -s stderr.txt ] || fail "--quiet printed: $ERR"
+  [ -z "$OUT" ] || fail "--quiet printed a summary"
+  expect_failure 1 "PWN needs normals" "${SMALL[@]}" in.xyz nonormals.pwn
+  [ ! -e nonormals.pwn ] || fail "output written after an error"
+  ;;
+bad_input)
+  expect_failure 1 "No such file" "${SMALL[@]}" missing.xyz out.xyz
+  mkdir dir.xyz
+  expect_failure 1 "is a directory" "${SMALL[@]}" dir.xyz out.xyz
+  : > empty.xyz
+  expect_failure 1 "empty" "${SMALL[@]}" empty.xyz out.xyz
+  printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n' > bad.ply
+  expect_failure 1 "malformed PLY" "${SMALL[@]}" bad.ply out.xyz
+  printf '1 2 3\n4 five 6\n' > word.xyz
+  expect_failure 1 "line 2: 'five' is not a number" "${SMALL[@]}" word.xyz out.xyz
+  { head -5 in.xyz; echo "nan 0 0"; tail -n +6 in.xyz; } > nan.xyz
+  expect_failure 1 "line 6: non-finite coordinate 'nan'" "${SMALL[@]}" nan.xyz out.xyz
+  printf 'OFF\n300 0 0\n0 0 0\n' > short.off
+  expect_failure 1 "announces 300 vertices" "${SMALL[@]}" short.off out.xyz
+  head -8 in.xyz > few.xyz
+  expect_failure 1 "has 8 points, too few for K = 10" "${SMALL[@]}" few.xyz out.xyz
+  for i in 1 2 3 4 5 6 7 8 9 10 11 12; do echo "1 2 3"; done > same.xyz
+  run "${SMALL[@]}" same.xyz out.xyz; expect_rc 1; expect_one_line_error
+  cp in.xyz in.txt
+  expect_failure 2 "INPUT 'in.txt': unsupported extension" "${SMALL[@]}" in.txt out.xyz
+  expect_failure 2 "OUTPUT 'out.obj': unsupported extension" "${SMALL[@]}" in.xyz out.obj
+  if [ "$(id -u)" -ne 0 ]; then
+    cp in.xyz locked.xyz; chmod 000 locked.xyz
+    expect_failure 1 "Permission denied" "${SMALL[@]}" locked.xyz out.xyz
+  fi
+  [ ! -e out.xyz ] || fail "output written after an error"
+  no_temp_files
+  ;;
+bad_options)
+  expect_failure 2 "unknown option '--frobnicate'" in.xyz out.xyz --frobnicate
+  expect_failure 2 "expected an integer" in.xyz out.xyz -k ten
+  expect_failure 2 "expected an integer in \[3," in.xyz out.xyz --neighbors 1
+  expect_failure 2 "expected a number > 0" in.xyz out.xyz --theta 0
+  expect_failure 2 "expected a number > 0" in.xyz out.xyz --threshold=-0.1
+  expect_failure 2 "expected an integer in \[1, 100\]" in.xyz out.xyz --iterations 0
+  expect_failure 2 "--scheme" in.xyz out.xyz --scheme 3
+  expect_failure 2 "--threads" in.xyz out.xyz --threads 0
+  expect_failure 2 "exclude" in.xyz out.xyz --threads 2 --sequential
+  expect_failure 2 "one of paper|default" in.xyz out.xyz --variant fancy
+  expect_failure 2 "missing value" in.xyz out.xyz --max-similar
+  expect_failure 2 "not --variant default" in.xyz out.xyz --variant default --frame mst
+  expect_failure 2 "too many arguments" in.xyz out.xyz extra.xyz
+  [ ! -e out.xyz ] || fail "output written after a usage error"
+  ;;
+overwrite)
+  sum=$(cksum < in.xyz)
+  expect_failure 2 "is the INPUT file; use --in-place" "${SMALL[@]}" in.xyz in.xyz
+  expect_failure 2 "is the INPUT file" "${SMALL[@]}" in.xyz ./in.xyz
+  ln -s in.xyz link.xyz
+  expect_failure 2 "is the INPUT file" "${SMALL[@]}" in.xyz link.xyz
+  ln in.xyz hard.xyz
+  expect_failure 2 "is the INPUT file" "${SMALL[@]}" hard.xyz in.xyz
+  [ "$(cksum < in.xyz)" = "$sum" ] || fail "input modified"
+  echo precious > taken.xyz
+  expect_failure 2 "exists; use --force" "${SMALL[@]}" in.xyz taken.xyz
+  [ "$(cat taken.xyz)" = precious ] || fail "existing output modified without --force"
+  run "${SMALL[@]}" --force in.xyz taken.xyz; expect_rc 0
+  [ "$(wc -l < taken.xyz)" -eq 300 ] || fail "--force did not write"
+  mkdir outdir.xyz
+  expect_failure 2 "is a directory" "${SMALL[@]}" --force in.xyz outdir.xyz
+  expect_failure 1 "does not exist" "${SMALL[@]}" in.xyz nodir/out.xyz
+  no_temp_files
+  ;;
+in_place)
+  cp in.ply work.ply
+  run "${SMALL[@]}" --in-place work.ply; expect_rc 0
+  ply_columns in.ply $PLY_PROPS > a.txt; ply_columns work.ply $PLY_PROPS > b.txt
+  coordinates_changed a.txt b.txt || fail "--in-place did not smooth"
+  same_columns a.txt b.txt 4 11 || fail "--in-place lost properties"
+  cp in.xyz work.xyz
+  run "${SMALL[@]}" --in-place work.xyz work.xyz; expect_rc 0
+  coordinates_changed in.xyz work.xyz || fail "--in-place with OUTPUT = INPUT did not smooth"
+  expect_failure 2 "OUTPUT must be omitted or be INPUT" "${SMALL[@]}" --in-place work.xyz in.xyz
+  # Data the tool cannot keep (faces) must not vanish from the user's file.
+  { printf 'OFF\n300 1 0\n'; make_points xyz; echo "3 0 1 2"; } > mesh.off
+  sum=$(cksum < mesh.off)
+  expect_failure 1 "cannot be kept" "${SMALL[@]}" --in-place mesh.off
+  [ "$(cksum < mesh.off)" = "$sum" ] || fail "mesh modified"
+  no_temp_files
+  ;;
+interrupt)
+  NONLOCAL_SMOOTH_TEST_INTERRUPT=1 "$TOOL" "${SMALL[@]}" in.xyz out.xyz >stdout.txt 2>stderr.txt
+  RC=$?; ERR=$(cat stderr.txt)
+  expect_rc 130
+  expect_err "interrupted, output not written"
+  [ ! -e out.xyz ] || fail "output written after interruption"
+  echo precious > old.xyz
+  NONLOCAL_SMOOTH_TEST_INTERRUPT=1 "$TOOL" "${SMALL[@]}" --force --sequential in.xyz old.xyz >stdout.txt 2>stderr.txt
+  RC=$?; ERR=$(cat stderr.txt)
+  expect_rc 130
+  [ "$(cat old.xyz)" = precious ] || fail "interruption damaged the existing output"
+  no_temp_files
+  ;;
+summary)
+  run "${SMALL[@]}" --iterations 2 --scheme 2 in.xyz out.xyz; expect_rc 0
+  for s in "points                 300" "K = 10, theta = 0.05, iterations = 2, scheme = 2" "time (s)" \
+           "mean similar patches" "(iteration 2" "mean displacement"; do
+    echo "$OUT" | grep -qF "$s" || fail "summary lacks '$s': $OUT"
+  done
+  # stderr is not a terminal here: plain progress lines, no carriage returns.
+  expect_err "^smoothing [0-9]*0%$"
+  expect_err "^smoothing done, "
+  if grep -q $'\r' stderr.txt; then fail "carriage return in non-terminal progress"; fi
+  ;;
+variants)
+  run "${SMALL[@]}" --variant paper in.xyz paper.xyz; expect_rc 0
+  echo "$OUT" | grep -q "variant = paper" || fail "variant not reported: $OUT"
+  run "${SMALL[@]}" in.xyz default.xyz; expect_rc 0
+  echo "$OUT" | grep -q "variant = library default" || fail "default variant not reported"
+  run "${SMALL[@]}" --max-similar 5 --radius 0.5 in.xyz capped.xyz; expect_rc 0
+  echo "$OUT" | grep -q "max similar = 5" || fail "cap not reported"
+  ;;
+threads)
+  run "${SMALL[@]}" --sequential in.xyz seq.xyz; expect_rc 0
+  run "${SMALL[@]}" --threads 2 in.xyz par.xyz; expect_rc 0
+  run "${SMALL[@]}" in.xyz all.xyz; expect_rc 0
+  cmp -s seq.xyz par.xyz || fail "--sequential and --threads 2 differ"
+  cmp -s seq.xyz all.xyz || fail "--sequential and default threads differ"
+  ;;
+*)
+  fail "unknown case"
+  ;;
+esac
+echo "PASS [$CASE]"
