@@ -1,0 +1,42 @@
+# Quality and speed benchmarks (issue 3). Timing lives here only, never in tests.
+option(NONLOCAL_BENCHMARK_WITH_PCL "Compare with PCL's MovingLeastSquares if PCL is found (Debian libpcl-dev)" ON)
+
+add_library(nonlocal_benchmark_runners STATIC nonlocal_runner.cpp peers.cpp)
+target_include_directories(nonlocal_benchmark_runners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(nonlocal_benchmark_runners PUBLIC nonlocal_support)
+
+set(NONLOCAL_HAVE_PCL OFF)
+if(NONLOCAL_BENCHMARK_WITH_PCL)
+  find_package(PCL 1.10 QUIET COMPONENTS common search surface)
+  if(PCL_FOUND)
+    set(NONLOCAL_HAVE_PCL ON)
+    # PCL in its own library: its headers and flags stay away from the CGAL translation units.
+    add_library(nonlocal_benchmark_pcl STATIC pcl_mls.cpp)
+    target_include_directories(nonlocal_benchmark_pcl PRIVATE ${PCL_INCLUDE_DIRS})
+    target_compile_definitions(nonlocal_benchmark_pcl PRIVATE ${PCL_DEFINITIONS})
+    target_link_libraries(nonlocal_benchmark_pcl PRIVATE ${PCL_LIBRARIES})
+    target_compile_definitions(nonlocal_benchmark_runners PRIVATE NONLOCAL_HAVE_PCL)
+    target_link_libraries(nonlocal_benchmark_runners PUBLIC nonlocal_benchmark_pcl)
+    message(STATUS "Benchmark: PCL ${PCL_VERSION} found, MovingLeastSquares is compared")
+  else()
+    message(STATUS "Benchmark: PCL not found (Debian libpcl-dev), the pcl_mls rows are skipped")
+  endif()
+endif()
+
+add_executable(nonlocal_quality_benchmark quality_benchmark.cpp)
+target_link_libraries(nonlocal_quality_benchmark PRIVATE nonlocal_benchmark_runners)
+target_compile_definitions(nonlocal_quality_benchmark PRIVATE
+  NONLOCAL_MESH_DIR="${NONLOCAL_MESH_DIR}" NONLOCAL_BENCHMARK_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_executable(nonlocal_speed_benchmark speed_benchmark.cpp)
+target_link_libraries(nonlocal_speed_benchmark PRIVATE nonlocal_support)
+target_include_directories(nonlocal_speed_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(nonlocal_speed_benchmark PRIVATE NONLOCAL_MESH_DIR="${NONLOCAL_MESH_DIR}")
+
+if(NONLOCAL_BUILD_TESTS)
+  # Quick mode: 3000 points, one model, one noise level; checks the table, finiteness and that the
+  # noisy input is worse than every smoother. No timing is checked.
+  add_test(NAME benchmark.quick
+           COMMAND nonlocal_quality_benchmark --quick --out ${CMAKE_CURRENT_BINARY_DIR}/quick_results)
+  set_tests_properties(benchmark.quick PROPERTIES TIMEOUT 180 LABELS benchmark)
+endif()
