@@ -1,16 +1,16 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
 
-// make_default_input MESH OUTDIR [POINTS NOISE SEED]: the main job's input. Samples MESH uniformly by
+// make_default_input MESH PREFIX [POINTS NOISE SEED]: the main job's input. Samples MESH uniformly by
 // area, moves the sample and the mesh to the frame where the sample has its centroid at the origin
 // and a unit bounding-box diagonal, and adds Gaussian noise of standard deviation NOISE (a fraction
-// of that diagonal). Writes OUTDIR/clean.xyz, OUTDIR/noisy.xyz and OUTDIR/mesh.off (normalised).
+// of that diagonal). Writes PREFIX_clean.xyz, PREFIX_noisy.xyz and PREFIX_mesh.off (normalised).
 // The same arguments give the same files on every machine.
 
 #include "point_set_io.h"
 
 #include <CGAL/Nonlocal_smoothing/support/mesh_sampling.h>
-#include <CGAL/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -35,12 +35,12 @@ int main(int argc, char** argv)
 {
   if(argc != 3 && argc != 6)
   {
-    std::cerr << "usage: make_default_input MESH OUTDIR [POINTS NOISE SEED]" << std::endl;
+    std::cerr << "usage: make_default_input MESH PREFIX [POINTS NOISE SEED]" << std::endl;
     return 2;
   }
   try
   {
-    const std::string mesh_path = argv[1], dir = argv[2];
+    const std::string mesh_path = argv[1], prefix = argv[2];
     const std::size_t n = argc == 6 ? std::strtoul(argv[3], nullptr, 10) : 20000;
     const double noise = argc == 6 ? std::strtod(argv[4], nullptr) : 0.01;
     const unsigned int seed = argc == 6 ? unsigned(std::strtoul(argv[5], nullptr, 10)) : 1;
@@ -53,13 +53,13 @@ int main(int argc, char** argv)
     std::vector<S::Point_3> noisy = clean;
     S::add_gaussian_noise(noisy, noise, seed);
 
-    write_xyz(dir + "/clean.xyz", clean);
-    write_xyz(dir + "/noisy.xyz", noisy);
-    if(!CGAL::IO::write_polygon_mesh(dir + "/mesh.off", mesh, CGAL::parameters::stream_precision(17)))
-      throw std::runtime_error("cannot write " + dir + "/mesh.off");
+    write_xyz(prefix + "_clean.xyz", clean);
+    write_xyz(prefix + "_noisy.xyz", noisy);
+    if(!CGAL::IO::write_polygon_mesh(prefix + "_mesh.off", mesh, CGAL::parameters::stream_precision(17)))
+      throw std::runtime_error("cannot write " + prefix + "_mesh.off");
     std::cout << "make_default_input: " << n << " points on " << mesh_path << ", noise " << noise
-              << " of the bounding-box diagonal, seed " << seed << " -> " << dir << "/{clean,noisy}.xyz, "
-              << dir << "/mesh.off" << std::endl;
+              << " of the bounding-box diagonal, seed " << seed << " -> " << prefix << "_{clean,noisy}.xyz, "
+              << prefix << "_mesh.off" << std::endl;
   }
   catch(const std::exception& e)
   {

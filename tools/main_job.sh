@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The main job: bash tools/main_job.sh [nonlocal_smooth options...]
+#
+# On a fresh Debian machine: installs the packages it needs (only the missing ones), configures and
+# builds the three programs it uses into build/, samples CGAL's fandisk_large.off (a CAD part with
+# sharp edges; Debian package libcgal-demo) into 20,000 points with 1% Gaussian noise (fixed seed),
+# smooths them with nonlocal_smooth, and prints the quality figures of the noisy and the smoothed
+# cloud against the clean shape. Files go to out/. Extra arguments are passed to nonlocal_smooth.
+#
+# Environment: NONLOCAL_BUILD_DIR (default build), NONLOCAL_OUT_DIR (default out), JOBS (default 2),
+# NONLOCAL_POINTS (20000), NONLOCAL_NOISE (0.01), NONLOCAL_SEED (1).
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+BUILD=${NONLOCAL_BUILD_DIR:-$ROOT/build}
+OUT=${NONLOCAL_OUT_DIR:-$ROOT/out}
+JOBS=${JOBS:-2}
+POINTS=${NONLOCAL_POINTS:-20000}
+NOISE=${NONLOCAL_NOISE:-0.01}
+SEED=${NONLOCAL_SEED:-1}
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "packages"
+PACKAGES=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=()
+  if [ "$(id -u)" -ne 0 ]; then SUDO=(sudo); fi
+  echo "installing: ${missing[*]}"
+  "${SUDO[@]}" apt-get update
+  "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+else
+  echo "all installed: ${PACKAGES[*]}"
+fi
+
+step "build ($BUILD)"
+mkdir -p "$BUILD"
+cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DNONLOCAL_BUILD_TOOLS=ON >"$BUILD/main_job_configure.log" 2>&1 ||
+  { cat "$BUILD/main_job_configure.log"; echo "main_job: configuring failed" >&2; exit 1; }
+cmake --build "$BUILD" --target nonlocal_smooth make_default_input evaluate_smoothing -j "$JOBS"
+
+MESH="$BUILD/cgal_data/data/meshes/fandisk_large.off"
+[ -f "$MESH" ] || { echo "main_job: $MESH missing (CGAL's data, package libcgal-demo)" >&2; exit 1; }
+mkdir -p "$OUT"
+
+step "default input: $POINTS points on fandisk_large.off, noise $NOISE of the bounding-box diagonal, seed $SEED"
+"$BUILD/tools/make_default_input" "$MESH" "$OUT/fandisk" "$POINTS" "$NOISE" "$SEED"
+
+step "nonlocal_smooth $OUT/fandisk_noisy.xyz $OUT/fandisk_smoothed.xyz --force $*"
+"$BUILD/tools/nonlocal_smooth" "$OUT/fandisk_noisy.xyz" "$OUT/fandisk_smoothed.xyz" --force "$@"
+
+step "quality against the clean shape"
+"$BUILD/tools/evaluate_smoothing" "$OUT/fandisk_clean.xyz" "$OUT/fandisk_mesh.off" \
+  "$OUT/fandisk_noisy.xyz" "$OUT/fandisk_smoothed.xyz"
+echo
+echo "files: $OUT/fandisk_{clean,noisy,smoothed}.xyz, $OUT/fandisk_mesh.off"
