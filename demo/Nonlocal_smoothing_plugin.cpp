@@ -293,9 +293,23 @@ bool Polyhedron_demo_nonlocal_smoothing_plugin::save_selected_item_as_xyz(QStrin
     std::cerr << "nonlocal_smoothing_plugin: the selected item is not a point set" << std::endl;
     return false;
   }
+  // Written here rather than with item->write_xyz_point_set(): CGAL 5.5's
+  // IO::write_XYZ() of a Point_set_3 without normals crashes.
+  const Point_set* points = item->point_set();
   std::ofstream out(filename.toStdString());
   out.precision(17);
-  if(!out || !item->write_xyz_point_set(out) || !out.flush())
+  for(Point_set::const_iterator it = points->begin(); out && it != points->end(); ++it)
+  {
+    const Point_set::Point& p = points->point(*it);
+    out << p.x() << ' ' << p.y() << ' ' << p.z();
+    if(points->has_normal_map())
+    {
+      const Point_set::Vector& n = points->normal(*it);
+      out << ' ' << n.x() << ' ' << n.y() << ' ' << n.z();
+    }
+    out << '\n';
+  }
+  if(!out || !out.flush())
   {
     std::cerr << "nonlocal_smoothing_plugin: cannot write " << filename.toStdString() << std::endl;
     return false;

@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# Builds CGAL's Polyhedron demo (from Debian's libcgal-demo sources) with the non-local
+# smoothing plugin, starts it under Xvfb, smooths a noisy cube with the plugin and checks
+# that the points moved toward the cube's surface. Exits non-zero on any failure.
+#
+#   bash demo/ci_check.sh                 # from the repository root, as root (apt-get)
+#
+# Environment:
+#   NONLOCAL_DEMO_BUILD_DIR  build directory (default: build-demo-ci in the repository)
+#   NONLOCAL_DEMO_JOBS       parallel build jobs (default: 2)
+#   NONLOCAL_DEMO_SKIP_APT=1 do not apt-get install (the packages are already there)
+#   NONLOCAL_DEMO_SCREENSHOTS=DIR  also keep the dialog/result screenshots in DIR
+#
+# Two runs of the demo:
+#  1. scripted: the demo's Qt Script command-line arguments ('qtscript:...') call the
+#     plugin's scripting slots smooth_selected_item() and save_selected_item_as_xyz();
+#  2. interactive: the menu action is triggered, the real dialog opens, a screenshot is
+#     taken, Return is pressed (xdotool) to accept the defaults, the result is saved and
+#     screenshot.
+set -euo pipefail
+
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${NONLOCAL_DEMO_BUILD_DIR:-$repo/build-demo-ci}
+jobs=${NONLOCAL_DEMO_JOBS:-2}
+start=$(date +%s)
+step() { echo "=== [$(( $(date +%s) - start )) s] $*"; }
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+packages=(
+  cmake make g++ python3
+  libcgal-dev libcgal-qt5-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev
+  qtbase5-dev qtscript5-dev libqt5svg5-dev libqt5opengl5-dev
+  libgl1-mesa-dev libglu1-mesa-dev libgl1-mesa-dri
+  xvfb xauth x11-utils xdotool imagemagick
+)
+if [[ "${NONLOCAL_DEMO_SKIP_APT:-0}" != 1 ]]; then
+  step "apt-get install ${packages[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${packages[@]}" > /dev/null
+fi
+
+step "configure $build"
+cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release \
+  -DNONLOCAL_BUILD_DEMO_PLUGIN=ON -DNONLOCAL_BUILD_TESTS=OFF -DNONLOCAL_BUILD_EXAMPLES=OFF \
+  -DNONLOCAL_BUILD_BENCHMARKS=OFF -DNONLOCAL_BUILD_TOOLS=OFF > "$build.configure.log" 2>&1 \
+  || { tail -40 "$build.configure.log"; fail "configure"; }
+
+step "build the demo core and the plugin (-j$jobs)"
+cmake --build "$build" --target nonlocal_demo -j"$jobs" > "$build.build.log" 2>&1 \
+  || { grep -B2 -A10 -m5 "error" "$build.build.log" || tail -40 "$build.build.log"; fail "build"; }
+
+demo_dir=$build/demo/Polyhedron
+demo=$demo_dir/Polyhedron_3
+[[ -x $demo ]] || fail "$demo was not built"
+[[ -f $demo_dir/libnonlocal_smoothing_plugin.so ]] || fail "the plugin was not built"
+
+work=$build/demo_check
+rm -rf "$work" && mkdir -p "$work"
+cd "$work"   # the demo reads autostart.js and writes nothing else in its working directory
+python3 "$repo/demo/scripts/make_noisy_cube.py" cube.xyz --points 6000 --noise 0.005 --seed 1
+
+# Own Xvfb with a known display, so that xdotool and import can reach it.
+export HOME=$work/home XDG_RUNTIME_DIR=$work/runtime
+mkdir -p "$HOME" "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+display_number=$(( 90 + RANDOM % 400 ))
+while [[ -e /tmp/.X11-unix/X$display_number || -e /tmp/.X$display_number-lock ]]; do
+  display_number=$(( display_number + 1 ))
+done
+export DISPLAY=:$display_number
+Xvfb "$DISPLAY" -screen 0 1280x900x24 -nolisten tcp > xvfb.log 2>&1 &
+xvfb_pid=$!
+demo_pid=
+cleanup() {
+  [[ -n $demo_pid ]] && kill "$demo_pid" 2> /dev/null || true
+  kill "$xvfb_pid" 2> /dev/null || true
+}
+trap cleanup EXIT
+for _ in $(seq 50); do xdpyinfo > /dev/null 2>&1 && break; sleep 0.2; done
+xdpyinfo > /dev/null 2>&1 || fail "Xvfb did not start on $DISPLAY"
+
+# Keep the run independent of a user's demo settings (blacklist, loaders, ...).
+export XDG_CONFIG_HOME=$work/config
+# The demo's own IO plugin reads the .xyz file; ours is found next to the executable.
+step "scripted run: smooth_selected_item(K=30, theta=0.02, 1 iteration, scheme 1)"
+script_smooth='if(!nonlocal_smoothing_plugin.smooth_selected_item(30, 0.02, 1, 1)) throw "smoothing failed";'
+script_save='if(!nonlocal_smoothing_plugin.save_selected_item_as_xyz("'$work'/scripted.xyz")) throw "saving failed";'
+timeout 600 "$demo" --no-autostart cube.xyz "qtscript:$script_smooth" "qtscript:$script_save" \
+  'qtscript:quit()' > scripted.log 2>&1 || { tail -30 scripted.log; fail "scripted demo run"; }
+grep "Non-local smoothing:" scripted.log || { tail -30 scripted.log; fail "no smoothing report"; }
+python3 "$repo/demo/scripts/compare_point_sets.py" cube.xyz scripted.xyz \
+  || fail "scripted run: the points were not smoothed"
+
+step "interactive run: Operations > Point Set Processing > Non-local position smoothing"
+# The dialog's exec() runs inside the 'qtscript:' argument: the next argument (saving)
+# is only evaluated once the dialog is closed and the smoothing done.
+"$demo" --no-autostart cube.xyz 'qtscript:camera.setOrientation(0.6, -0.45); viewer.update();' \
+  'qtscript:actionNonlocalSmoothing.trigger()' \
+  'qtscript:nonlocal_smoothing_plugin.save_selected_item_as_xyz("'$work'/interactive.xyz"); camera.setOrientation(0.6, -0.45); viewer.update();' \
+  > interactive.log 2>&1 &
+demo_pid=$!
+dialog=$(timeout 120 xdotool search --sync --onlyvisible --name "Non-local Position Smoothing" | head -1) \
+  || { tail -30 interactive.log; fail "the dialog did not open"; }
+sleep 1
+import -window root dialog.png
+xdotool windowactivate --sync "$dialog" 2> /dev/null || xdotool windowfocus --sync "$dialog" || true
+xdotool key --window "$dialog" Return
+for _ in $(seq 600); do [[ -s interactive.xyz ]] && break; kill -0 "$demo_pid" 2> /dev/null || break; sleep 1; done
+[[ -s interactive.xyz ]] || { tail -30 interactive.log; fail "interactive run: no result saved"; }
+sleep 2
+import -window root result.png
+kill "$demo_pid" 2> /dev/null || true
+wait "$demo_pid" 2> /dev/null || true
+demo_pid=
+grep "Non-local smoothing:" interactive.log || { tail -30 interactive.log; fail "no smoothing report"; }
+python3 "$repo/demo/scripts/compare_point_sets.py" cube.xyz interactive.xyz \
+  || fail "interactive run: the points were not smoothed"
+
+if [[ -n "${NONLOCAL_DEMO_SCREENSHOTS:-}" ]]; then
+  mkdir -p "$NONLOCAL_DEMO_SCREENSHOTS"
+  cp dialog.png result.png "$NONLOCAL_DEMO_SCREENSHOTS"/
+fi
+step "demo plugin check passed (screenshots in $work)"
