@@ -1,0 +1,41 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_CANONICAL_MEAN_UPDATE_H
+#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_CANONICAL_MEAN_UPDATE_H
+
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/canonical_alignment.h>
+
+#include <vector>
+
+/// \cond SKIP_IN_MANUAL
+namespace CGAL {
+namespace Point_set_processing_3 {
+namespace internal {
+namespace Nonlocal_smoothing {
+
+// The paper's position update of point i from its similar set T_i: each similar patch j is mapped to
+// canonical space, flipped by its best flip f_j against patch i, and its central point taken; the
+// mean of those central points is mapped back with F_i^{-1} = F_i^T.
+// The paper's p_new = F_inv p^f leaves the patch mean implicit; the canonical space is that of the
+// *centred* patch (the paper centres M before everything), so the mean is added back:
+//   p_new = mean_i + F_i^T * (1/|T_i|) sum_j S_{f_j} F_j (p_j - mean_j).
+// Without it every point would collapse to the origin.
+// `query` and `similar` are positions in `canonical`.
+inline Eigen::Vector3d canonical_mean_update(Index query_position, const std::vector<Index>& similar,
+                                             const std::vector<Canonical_patch>& canonical)
+{
+  const Canonical_patch& query = canonical[query_position];
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for(Index j : similar)
+    sum += apply_flip(best_flip(query, canonical[j]), canonical[j].centre);
+  return query.mean + query.frame.transpose() * (sum / double(similar.size()));
+}
+
+} // namespace Nonlocal_smoothing
+} // namespace internal
+} // namespace Point_set_processing_3
+} // namespace CGAL
+/// \endcond
+
+#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_CANONICAL_MEAN_UPDATE_H

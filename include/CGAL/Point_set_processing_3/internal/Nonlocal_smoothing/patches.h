@@ -1,0 +1,118 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_PATCHES_H
+#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_PATCHES_H
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/property_map.h>
+#include <CGAL/Point_set_processing_3/internal/Neighbor_query.h>
+#include <CGAL/for_each.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+/// \cond SKIP_IN_MANUAL
+namespace CGAL {
+namespace Point_set_processing_3 {
+namespace internal {
+namespace Nonlocal_smoothing {
+
+typedef std::uint32_t Index;
+
+// The local patch of every point: the indices of its K nearest neighbours, the point itself first
+// (the paper's M includes the central point). Rows have a fixed stride K; with a neighbourhood
+// radius a row may be shorter, so each row keeps its own size.
+struct Patches
+{
+  std::size_t stride = 0;
+  std::vector<Index> indices;   // size() * stride
+  std::vector<Index> sizes;     // one per point
+
+  std::size_t size() const { return sizes.size(); }
+  const Index* begin(std::size_t i) const { return indices.data() + i * stride; }
+  const Index* end(std::size_t i) const { return begin(i) + sizes[i]; }
+};
+
+// Patches of `points` with K points each (the point and its K-1 nearest neighbours), through
+// CGAL's KD-tree. With `radius > 0`, as in `jet_smooth_point_set()`, a patch is the points within
+// `radius` (at most K; at least 3 nearest neighbours when the ball is almost empty).
+template <typename ConcurrencyTag>
+Patches compute_patches(const std::vector<Eigen::Vector3d>& points, unsigned int k, double radius)
+{
+  typedef CGAL::Simple_cartesian<double> Kernel;
+  typedef Kernel::Point_3 Point;
+  typedef Neighbor_query<Kernel, std::vector<Point>&, CGAL::Identity_property_map<Point> > Query;
+
+  std::vector<Point> cgal_points;
+  cgal_points.reserve(points.size());
+  for(const Eigen::Vector3d& p : points)
+    cgal_points.emplace_back(p.x(), p.y(), p.z());
+  Query query(cgal_points, CGAL::Identity_property_map<Point>());
+
+  Patches patches;
+  patches.stride = k;
+  patches.indices.assign(points.size() * k, 0);
+  patches.sizes.assign(points.size(), 0);
+
+  std::vector<Index> ids(points.size());
+  for(std::size_t i = 0; i < ids.size(); ++i)
+    ids[i] = Index(i);
+
+  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
+  {
+    Index* row = patches.indices.data() + std::size_t(i) * k;
+    Index n = 0;
+    bool has_self = false;
+    auto output = boost::make_function_output_iterator([&](const typename Query::input_iterator& it)
+    {
+      const Index j = Index(it - cgal_points.begin());
+      if(n < k)
+      {
+        row[n++] = j;
+        has_self = has_self || (j == i);
+      }
+    });
+    // Neighbor_query reports k+1 points for a k-nearest query (the query point comes first).
+    query.get_iterators(cgal_points[i], k - 1, radius, output, 2);
+    // With duplicate points the query may report a twin instead of the point itself; the patch is
+    // defined around this point, so it takes the last slot.
+    if(!has_self)
+    {
+      if(n < k)
+        ++n;
+      row[n - 1] = i;
+    }
+    std::swap(*std::find(row, row + n, i), row[0]);
+    patches.sizes[i] = n;
+    return true;
+  });
+  return patches;
+}
+
+// Mean and centred coordinates (one column per point, the central point first) of patch `i`.
+inline Eigen::Vector3d centred_patch(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+                                     std::size_t i, Eigen::Matrix<double, 3, Eigen::Dynamic>& centred)
+{
+  const Index n = patches.sizes[i];
+  centred.resize(3, n);
+  const Index* row = patches.begin(i);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for(Index c = 0; c < n; ++c)
+    mean += points[row[c]];
+  mean /= double(n);
+  for(Index c = 0; c < n; ++c)
+    centred.col(c) = points[row[c]] - mean;
+  return mean;
+}
+
+} // namespace Nonlocal_smoothing
+} // namespace internal
+} // namespace Point_set_processing_3
+} // namespace CGAL
+/// \endcond
+
+#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_PATCHES_H

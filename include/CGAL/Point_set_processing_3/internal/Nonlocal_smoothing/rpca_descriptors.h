@@ -1,0 +1,51 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_RPCA_DESCRIPTORS_H
+#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_RPCA_DESCRIPTORS_H
+
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+#include <CGAL/for_each.h>
+
+#include <array>
+#include <vector>
+
+/// \cond SKIP_IN_MANUAL
+namespace CGAL {
+namespace Point_set_processing_3 {
+namespace internal {
+namespace Nonlocal_smoothing {
+
+typedef std::array<double, 3> Rpca_descriptor;
+
+// The paper's patch descriptor: the singular values (decreasing) of the low-rank part of the RPCA of
+// the centred 3 x K patch. `on_done` is called once per patch (progress reporting).
+template <typename ConcurrencyTag, typename RpcaTraits, typename OnDone>
+std::vector<Rpca_descriptor>
+compute_rpca_descriptors(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+                         const RpcaTraits& rpca, const OnDone& on_done)
+{
+  std::vector<Rpca_descriptor> descriptors(points.size());
+  std::vector<Index> ids(points.size());
+  for(std::size_t i = 0; i < ids.size(); ++i)
+    ids[i] = Index(i);
+  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
+  {
+    if(!on_done())
+      return false;
+    typename RpcaTraits::Matrix centred;
+    centred_patch(points, patches, i, centred);
+    const auto values = rpca.decompose(centred).singular_values;
+    descriptors[i] = {{ double(values[0]), double(values[1]), double(values[2]) }};
+    return true;
+  });
+  return descriptors;
+}
+
+} // namespace Nonlocal_smoothing
+} // namespace internal
+} // namespace Point_set_processing_3
+} // namespace CGAL
+/// \endcond
+
+#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_RPCA_DESCRIPTORS_H

@@ -1,0 +1,142 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_SIMILAR_PATCH_SEARCH_H
+#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_SIMILAR_PATCH_SEARCH_H
+
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+
+#include <CGAL/Dimension.h>
+#include <CGAL/Fuzzy_sphere.h>
+#include <CGAL/Kd_tree.h>
+#include <CGAL/Search_traits.h>
+
+#include <boost/iterator/function_output_iterator.hpp>
+
+#include <algorithm>
+#include <array>
+#include <utility>
+#include <vector>
+
+/// \cond SKIP_IN_MANUAL
+namespace CGAL {
+namespace Point_set_processing_3 {
+namespace internal {
+namespace Nonlocal_smoothing {
+
+// Squared Euclidean distance between two descriptors, summed in a fixed order so that the tree
+// search and a brute-force scan agree to the last bit.
+template <std::size_t D>
+double squared_descriptor_distance(const std::array<double, D>& a, const std::array<double, D>& b)
+{
+  double s = 0.;
+  for(std::size_t d = 0; d < D; ++d)
+    s += (a[d] - b[d]) * (a[d] - b[d]);
+  return s;
+}
+
+// All patches j with ||v_i - v_j|| < theta (strict, as the paper), found with a CGAL KD-tree in
+// descriptor space and a fuzzy-sphere range query instead of the paper's O(N^2) scan.
+//
+// Results are *search positions*: the rank of a patch in the tree's leaf order (`index_of()` maps
+// back). A query reports leaves in storage order, so per-patch data laid out by search position
+// is read nearly sequentially by the update loop instead of at random: on 50k points this is the
+// difference between a memory-bound and a compute-bound update.
+// With a cap, only the `cap` nearest in descriptor space are kept (ties by position).
+template <std::size_t D>
+class Similar_patch_search
+{
+public:
+  typedef std::array<double, D> Descriptor;
+  typedef std::vector<std::pair<double, Index> > Scratch; // reusable per-thread buffer
+
+private:
+  struct Entry
+  {
+    Descriptor coordinates;
+    Index index;
+  };
+  struct Construct_iterator
+  {
+    typedef const double* result_type;
+    const double* operator()(const Entry& e) const { return e.coordinates.data(); }
+    const double* operator()(const Entry& e, int) const { return e.coordinates.data() + D; }
+  };
+  typedef CGAL::Search_traits<double, Entry, const double*, Construct_iterator, CGAL::Dimension_tag<int(D)> > Traits;
+  typedef CGAL::Kd_tree<Traits> Tree;
+  typedef CGAL::Fuzzy_sphere<Traits> Sphere;
+
+  // The KD-tree copies and assigns its output iterator, which a lambda cannot be.
+  struct Collector
+  {
+    const Similar_patch_search* search;
+    const Descriptor* query;
+    Scratch* out;
+    void operator()(const Entry& e) const
+    {
+      const double d2 = squared_descriptor_distance(*query, e.coordinates);
+      if(d2 < search->m_squared_theta)
+        out->emplace_back(d2, search->m_position[e.index]);
+    }
+  };
+
+public:
+  Similar_patch_search(const std::vector<Descriptor>& descriptors, double theta)
+    : m_descriptors(descriptors), m_theta(theta), m_squared_theta(theta * theta)
+  {
+    std::vector<Entry> entries(descriptors.size());
+    for(std::size_t i = 0; i < descriptors.size(); ++i)
+      entries[i] = Entry{ descriptors[i], Index(i) };
+    m_tree.insert(entries.begin(), entries.end());
+    m_tree.build(); // reorders its points by leaf
+    m_order.reserve(descriptors.size());
+    for(const Entry& e : m_tree)
+      m_order.push_back(e.index);
+    m_position.resize(descriptors.size());
+    for(std::size_t p = 0; p < m_order.size(); ++p)
+      m_position[m_order[p]] = Index(p);
+  }
+
+  std::size_t size() const { return m_order.size(); }
+  Index index_of(Index position) const { return m_order[position]; }
+  Index position_of(Index index) const { return m_position[index]; }
+  const std::vector<Index>& order() const { return m_order; }
+
+  // Search positions of the patches similar to patch `i` (i itself included).
+  void find(std::size_t i, std::size_t cap, std::vector<Index>& out, Scratch& scratch) const
+  {
+    out.clear();
+    scratch.clear();
+    const Descriptor& v = m_descriptors[i];
+    // The fuzzy sphere reports points at distance <= theta; the strict test is redone exactly.
+    Sphere sphere(Entry{ v, Index(i) }, m_theta, 0.);
+    m_tree.search(boost::make_function_output_iterator(Collector{ this, &v, &scratch }), sphere);
+    if(cap > 0 && scratch.size() > cap)
+    {
+      std::nth_element(scratch.begin(), scratch.begin() + (cap - 1), scratch.end());
+      scratch.resize(cap);
+      std::sort(scratch.begin(), scratch.end(),
+                [](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
+                { return a.second < b.second; });
+    }
+    out.reserve(scratch.size());
+    for(const auto& s : scratch)
+      out.push_back(s.second);
+  }
+
+private:
+  const std::vector<Descriptor>& m_descriptors;
+  double m_theta;
+  double m_squared_theta;
+  Tree m_tree;
+  std::vector<Index> m_order;    // search position -> patch index
+  std::vector<Index> m_position; // patch index -> search position
+};
+
+} // namespace Nonlocal_smoothing
+} // namespace internal
+} // namespace Point_set_processing_3
+} // namespace CGAL
+/// \endcond
+
+#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_SIMILAR_PATCH_SEARCH_H

@@ -1,0 +1,354 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_NONLOCAL_POSITION_SMOOTH_POINT_SET_H
+#define CGAL_NONLOCAL_POSITION_SMOOTH_POINT_SET_H
+
+#include <CGAL/Eigen_rpca_traits.h>
+#include <CGAL/Nonlocal_smoothing/parameters.h>
+#include <CGAL/Nonlocal_smoothing/statistics.h>
+
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/canonical_alignment.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/canonical_mean_update.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normalized_frame.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/rpca_descriptors.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/similar_patch_search.h>
+
+#include <CGAL/Point_set_processing_3/internal/Callback_wrapper.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/for_each.h>
+#include <CGAL/property_map.h>
+#include <CGAL/tags.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+
+/// \cond SKIP_IN_MANUAL
+namespace Point_set_processing_3 {
+namespace internal {
+namespace Nonlocal_smoothing {
+
+// The paper's guidance (Experimental Setup and its parameter table): K in [50, 150], larger for larger
+// clouds; the table uses 80 around 30k points, 100 around 50k, 120 above 60k-100k.
+inline unsigned int default_number_of_neighbors(std::size_t n)
+{
+  if(n < 20000) return 50;
+  if(n < 40000) return 80;
+  if(n < 80000) return 100;
+  return 120;
+}
+
+class Stopwatch
+{
+  std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
+public:
+  double lap()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - m_start).count();
+    m_start = now;
+    return s;
+  }
+};
+
+inline std::vector<Index> iota_indices(std::size_t n)
+{
+  std::vector<Index> ids(n);
+  for(std::size_t i = 0; i < n; ++i)
+    ids[i] = Index(i);
+  return ids;
+}
+
+} // namespace Nonlocal_smoothing
+} // namespace internal
+} // namespace Point_set_processing_3
+/// \endcond
+
+/**
+   \ingroup PkgNonlocalSmoothingRef
+
+   Removes noise from `points` while keeping sharp features, from point positions only, with the
+   non-local filter of Wang, Jiang, Lu and Wang, *Rethinking Point Cloud Filtering: A Non-Local Position
+   Based Approach*.
+
+   Every point and its \f$K\f$ nearest neighbours form a patch; its descriptor is the vector of singular
+   values of the low-rank part of the patch's robust PCA. All patches whose descriptors lie closer than
+   \f$\theta\f$ are *similar*. Each similar patch is mapped to the canonical (eigen) frame of its covariance,
+   flipped by the axis reflection that best aligns it with the query patch (octant sub-patch PCA test),
+   and the point moves to the mean of the aligned central points, mapped back to the query's frame.
+   See the user manual for the choices this implementation makes where the paper is silent.
+
+   The result does not depend on the position or scale of the input: \f$\theta\f$ is measured in the frame
+   where the input's bounding box is centred at the origin with unit diagonal.
+   As this method relocates the points, it should not be called on containers sorted w.r.t. point locations.
+
+   \tparam ConcurrencyTag enables sequential versus parallel algorithm. Possible values are `Sequential_tag`,
+                          `Parallel_tag`, and `Parallel_if_available_tag`. Results are bitwise identical.
+   \tparam PointRange is a model of `Range`. The value type of its iterator is the key type of the
+                      named parameter `point_map`.
+
+   \param points input point range, modified in place
+   \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below;
+             the package's own parameters are in `CGAL::Nonlocal_smoothing::parameters` and combine with
+             \cgal's through `CGAL::Nonlocal_smoothing::parameters::combine()`
+
+   \cgalNamedParamsBegin
+     \cgalParamNBegin{point_map}
+       \cgalParamDescription{a property map associating points to the elements of the point set `points`}
+       \cgalParamType{a model of `ReadWritePropertyMap` whose key type is the value type
+                      of the iterator of `PointRange` and whose value type is `geom_traits::Point_3`}
+       \cgalParamDefault{`CGAL::Identity_property_map<geom_traits::Point_3>`}
+     \cgalParamNEnd
+     \cgalParamNBegin{number_of_neighbors}
+       \cgalParamDescription{the patch size \f$K\f$ (the point itself included);
+                             `CGAL::Nonlocal_smoothing::parameters::number_of_neighbors()`}
+       \cgalParamType{unsigned int}
+       \cgalParamDefault{from the paper's guidance: 50 below 20k points, 80 below 40k, 100 below 80k, 120 above}
+       \cgalParamExtra{\f$K \geq 3\f$ and the range must hold more than \f$K\f$ points.}
+     \cgalParamNEnd
+     \cgalParamNBegin{neighbor_radius}
+       \cgalParamDescription{the spherical neighborhood radius, in the units of the input}
+       \cgalParamType{floating scalar value}
+       \cgalParamDefault{`0` (no limit)}
+       \cgalParamExtra{If provided, a patch is the points within this radius, at most \f$K\f$ of them,
+                       as in `CGAL::jet_smooth_point_set()`.}
+     \cgalParamNEnd
+     \cgalParamNBegin{similarity_threshold}
+       \cgalParamDescription{the threshold \f$\theta\f$ on the Euclidean distance between descriptors,
+                             in the frame where the input's bounding box has unit diagonal;
+                             `CGAL::Nonlocal_smoothing::parameters::similarity_threshold()`}
+       \cgalParamType{double}
+       \cgalParamDefault{`0.025`}
+       \cgalParamExtra{Descriptors grow like \f$\sqrt{K}\f$ times the patch radius: with more points or a
+                       larger \f$K\f$, adjust \f$\theta\f$ using `Statistics::mean_similar_patches()`.}
+     \cgalParamNEnd
+     \cgalParamNBegin{number_of_iterations}
+       \cgalParamDescription{the number of iterations of patch search and position update}
+       \cgalParamType{unsigned int}
+       \cgalParamDefault{`1`}
+     \cgalParamNEnd
+     \cgalParamNBegin{iteration_scheme}
+       \cgalParamDescription{whether later iterations recompute similar sets (scheme 1) or reuse the first
+                             search (scheme 2); `CGAL::Nonlocal_smoothing::parameters::iteration_scheme()`}
+       \cgalParamType{`CGAL::Nonlocal_smoothing::Iteration_scheme`}
+       \cgalParamDefault{`Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES`}
+     \cgalParamNEnd
+     \cgalParamNBegin{maximum_similar_patches}
+       \cgalParamDescription{a cap on \f$|T_i|\f$: only the nearest patches in descriptor space are kept;
+                             `CGAL::Nonlocal_smoothing::parameters::maximum_similar_patches()`}
+       \cgalParamType{std::size_t}
+       \cgalParamDefault{`0` (no cap, as the paper)}
+     \cgalParamNEnd
+     \cgalParamNBegin{rpca_traits}
+       \cgalParamDescription{the robust PCA used for descriptors;
+                             `CGAL::Nonlocal_smoothing::parameters::rpca_traits()`}
+       \cgalParamType{a model of `RpcaTraits`}
+       \cgalParamDefault{`CGAL::Eigen_rpca_traits()`}
+     \cgalParamNEnd
+     \cgalParamNBegin{callback}
+       \cgalParamDescription{a mechanism to get feedback on the advancement of the algorithm
+                             while it's running and to interrupt it if needed}
+       \cgalParamType{an instance of `std::function<bool(double)>`.}
+       \cgalParamDefault{unused}
+       \cgalParamExtra{It is called regularly when the algorithm is running: the current advancement
+                       (between 0. and 1.) is passed as parameter. If it returns `true`, then the
+                       algorithm continues its execution normally; if it returns `false`, the algorithm
+                       is stopped and *all* points are left unchanged.}
+       \cgalParamExtra{When `CGAL::Parallel_tag` is used, the `callback` mechanism is called asynchronously
+                       on a separate thread and shouldn't access or modify the variables that are
+                       parameters of the algorithm.}
+     \cgalParamNEnd
+     \cgalParamNBegin{geom_traits}
+       \cgalParamDescription{an instance of a geometric traits class}
+       \cgalParamType{a model of `Kernel`}
+       \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
+     \cgalParamNEnd
+   \cgalNamedParamsEnd
+
+   \returns what the run did (similar-set sizes, displacements, stage times), to tune \f$\theta\f$.
+
+   \throws std::invalid_argument on an empty range, fewer than \f$K+1\f$ points, \f$K < 3\f$,
+           \f$\theta \leq 0\f$, zero iterations, a negative radius, non-finite coordinates, or all points
+           identical. The points are then left unchanged.
+*/
+template <typename ConcurrencyTag,
+          typename PointRange,
+          typename NamedParameters = parameters::Default_named_parameters>
+Nonlocal_smoothing::Statistics
+nonlocal_position_smooth_point_set(PointRange& points,
+                                   const NamedParameters& np = parameters::default_values())
+{
+  namespace NL = Point_set_processing_3::internal::Nonlocal_smoothing;
+  namespace NLnp = Nonlocal_smoothing::internal_np;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using Nonlocal_smoothing::Iteration_scheme;
+
+  typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  typedef typename NP_helper::Point_map PointMap;
+  typedef typename NP_helper::Geom_traits Kernel;
+  typedef typename Kernel::Point_3 Point;
+  typedef typename internal_np::Lookup_named_param_def<NLnp::rpca_traits_t, NamedParameters,
+                                                       Eigen_rpca_traits>::type Rpca;
+
+  const PointMap point_map = NP_helper::get_point_map(points, np);
+  const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
+  const unsigned int k = choose_parameter(get_parameter(np, NLnp::number_of_neighbors),
+                                          NL::default_number_of_neighbors(n));
+  const double theta = choose_parameter(get_parameter(np, NLnp::similarity_threshold), 0.025);
+  const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 1);
+  const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
+                                                         typename Kernel::FT(0)));
+  const Iteration_scheme scheme = choose_parameter(get_parameter(np, NLnp::iteration_scheme),
+                                                   Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES);
+  const std::size_t cap = choose_parameter(get_parameter(np, NLnp::maximum_similar_patches), std::size_t(0));
+  const Rpca rpca = choose_parameter<Rpca>(get_parameter(np, NLnp::rpca_traits));
+  const std::function<bool(double)>& callback = choose_parameter(get_parameter(np, internal_np::callback),
+                                                                 std::function<bool(double)>());
+
+  const std::string who = "nonlocal_position_smooth_point_set: ";
+  if(n == 0)
+    throw std::invalid_argument(who + "empty point range");
+  if(k < 3)
+    throw std::invalid_argument(who + "number_of_neighbors must be at least 3");
+  if(n <= k)
+    throw std::invalid_argument(who + "need more than number_of_neighbors = " + std::to_string(k) +
+                                " points, got " + std::to_string(n));
+  if(!(theta > 0.) || !std::isfinite(theta))
+    throw std::invalid_argument(who + "similarity_threshold must be positive and finite");
+  if(iterations == 0)
+    throw std::invalid_argument(who + "number_of_iterations must be at least 1");
+  if(!(radius >= 0.) || !std::isfinite(radius))
+    throw std::invalid_argument(who + "neighbor_radius must be non-negative and finite");
+  if(scheme != Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES && scheme != Iteration_scheme::REUSE_FIRST_SEARCH)
+    throw std::invalid_argument(who + "unknown iteration_scheme");
+
+  const NL::Normalized_frame frame(points.begin(), points.end(), point_map);
+  std::vector<Eigen::Vector3d> positions = frame.points();
+
+  Nonlocal_smoothing::Statistics stats;
+  stats.number_of_points = n;
+  stats.number_of_neighbors = k;
+  stats.similarity_threshold = theta;
+  stats.bounding_box_diagonal = frame.diagonal();
+
+  // Progress: three passes over the points per iteration (descriptors, frames, update).
+  const std::size_t total_work = std::size_t(iterations) * 3 * n;
+  Point_set_processing_3::internal::Callback_wrapper<ConcurrencyTag> progress(callback, total_work);
+  std::atomic<bool> stop(false);
+  // Called once per point and stage: false stops the loops.
+  auto advance = [&]() -> bool
+  {
+    if(stop.load(std::memory_order_relaxed))
+      return false;
+    if(progress.interrupted())
+    {
+      stop = true;
+      return false;
+    }
+    ++progress.advancement();
+    return true;
+  };
+
+  const std::vector<NL::Index> ids = NL::iota_indices(n);
+  std::vector<NL::Rpca_descriptor> descriptors;
+  std::unique_ptr<NL::Similar_patch_search<3> > search;
+  std::vector<Eigen::Vector3d> updated(n);
+  std::vector<std::size_t> similar_count(n);
+
+  for(unsigned int it = 0; it < iterations && !stop; ++it)
+  {
+    Nonlocal_smoothing::Iteration_statistics is;
+    NL::Stopwatch watch;
+    const NL::Patches patches = NL::compute_patches<ConcurrencyTag>(positions, k, radius / frame.diagonal());
+    is.times.neighbors = watch.lap();
+
+    if(!search || scheme == Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES)
+    {
+      search.reset();
+      descriptors = NL::compute_rpca_descriptors<ConcurrencyTag>(positions, patches, rpca, advance);
+      is.times.descriptors = watch.lap();
+      if(stop) break;
+      search.reset(new NL::Similar_patch_search<3>(descriptors, theta));
+      is.times.search_index = watch.lap();
+    }
+    else
+      progress.advancement() += n; // the reused search skips the descriptor pass
+
+    const std::vector<NL::Canonical_patch> canonical =
+      NL::compute_canonical_patches<ConcurrencyTag>(positions, patches, search->order(), advance);
+    is.times.frames = watch.lap();
+    if(stop) break;
+
+    CGAL::for_each<ConcurrencyTag>(ids, [&](NL::Index i) -> bool
+    {
+      if(!advance())
+        return false;
+      static thread_local std::vector<NL::Index> similar;
+      static thread_local NL::Similar_patch_search<3>::Scratch scratch;
+      search->find(i, cap, similar, scratch);
+      similar_count[i] = similar.size();
+      updated[i] = NL::canonical_mean_update(search->position_of(i), similar, canonical);
+      return true;
+    });
+    is.times.update = watch.lap();
+    if(stop) break;
+
+    double sum_count = 0., sum_move = 0., max_move = 0.;
+    is.min_similar_patches = similar_count[0];
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      sum_count += double(similar_count[i]);
+      is.min_similar_patches = (std::min)(is.min_similar_patches, similar_count[i]);
+      is.max_similar_patches = (std::max)(is.max_similar_patches, similar_count[i]);
+      const double move = (updated[i] - positions[i]).norm() * frame.diagonal();
+      sum_move += move;
+      max_move = (std::max)(max_move, move);
+    }
+    is.mean_similar_patches = sum_count / double(n);
+    is.mean_displacement = sum_move / double(n);
+    is.max_displacement = max_move;
+    positions.swap(updated);
+    stats.iterations.push_back(is);
+    ++stats.iterations_done;
+  }
+
+  if(stop)
+  {
+    progress.join();
+    stats.interrupted = true;
+    stats.iterations_done = 0;
+    stats.iterations.clear();
+    return stats;
+  }
+  progress.advancement() = total_work; // lets the progress thread (Parallel_tag) report 1 and finish
+  progress.join();
+
+  double sum_move = 0.;
+  std::size_t i = 0;
+  for(auto it = points.begin(); it != points.end(); ++it, ++i)
+  {
+    const Eigen::Vector3d p = frame.to_input(positions[i]);
+    const auto& old = get(point_map, *it);
+    sum_move += (p - Eigen::Vector3d(CGAL::to_double(old.x()), CGAL::to_double(old.y()),
+                                     CGAL::to_double(old.z()))).norm();
+    put(point_map, *it, Point(p.x(), p.y(), p.z()));
+  }
+  stats.mean_displacement = sum_move / double(n);
+  return stats;
+}
+
+} // namespace CGAL
+
+#endif // CGAL_NONLOCAL_POSITION_SMOOTH_POINT_SET_H
