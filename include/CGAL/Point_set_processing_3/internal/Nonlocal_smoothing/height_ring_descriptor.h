@@ -1,0 +1,207 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_HEIGHT_RING_DESCRIPTOR_H
+#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_HEIGHT_RING_DESCRIPTOR_H
+
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/oriented_frames.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+
+#include <CGAL/for_each.h>
+
+#include <Eigen/Core>
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+/// \cond SKIP_IN_MANUAL
+namespace CGAL {
+namespace Point_set_processing_3 {
+namespace internal {
+namespace Nonlocal_smoothing {
+
+// The height field of patch i over its oriented PCA plane (through the patch mean, normal n_i):
+// a neighbour p_k has height h_k = (p_k - mean_i).n_i and tangential offset (u_k, v_k) from the
+// central point p_i. Everything below is computed in these coordinates.
+struct Height_fit
+{
+  double centre_height = 0.;  // c_i = (p_i - mean_i).n_i
+  double fitted_height = 0.;  // a_i: the local quadric h(u,v) fitted to the whole patch, at (0,0)
+  double rms_residual = 0.;   // sqrt(sum of squared residuals / (n - 6)): the patch's noise level
+  double radius = 0.;         // largest tangential distance of a patch point from p_i
+};
+
+// Least-squares quadric h = a + b u + c v + d u^2 + e uv + f v^2 over all points of the patch (the
+// central one included, like `jet_smooth_point_set()` with degree 2). `scale` only conditions the
+// normal equations. With fewer than 7 points the fit degenerates to the plane (a = 0).
+inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const Index* begin, const Index* end,
+                             Index centre, const Oriented_frame& f, double scale)
+{
+  Height_fit fit;
+  const Eigen::Vector3d& p = points[centre];
+  fit.centre_height = (p - f.mean).dot(f.normal);
+  const std::size_t n = std::size_t(end - begin);
+  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
+  double hh = 0.;
+  const double inv = scale > 0. ? 1. / scale : 1.;
+  for(const Index* it = begin; it != end; ++it)
+  {
+    const Eigen::Vector3d d = points[*it] - p;
+    const double u = d.dot(f.tangent1) * inv, v = d.dot(f.tangent2) * inv;
+    const double h = (points[*it] - f.mean).dot(f.normal);
+    fit.radius = (std::max)(fit.radius, std::sqrt(u * u + v * v) * scale);
+    Eigen::Matrix<double, 6, 1> row;
+    row << 1., u, v, u * u, u * v, v * v;
+    ata.noalias() += row * row.transpose();
+    atb += h * row;
+    hh += h * h;
+  }
+  if(n < 7)
+  {
+    fit.rms_residual = n > 3 ? std::sqrt(hh / double(n - 3)) : 0.;
+    return fit;
+  }
+  ata.diagonal().array() += 1e-12 * (ata.trace() + 1.);
+  const Eigen::Matrix<double, 6, 1> coef = ata.ldlt().solve(atb);
+  // sum of squared residuals = h.h - coef.(A^T h) at the least-squares solution
+  const double ssr = (std::max)(0., hh - coef.dot(atb));
+  fit.fitted_height = coef[0];
+  fit.rms_residual = std::sqrt(ssr / double(n - 6));
+  return fit;
+}
+
+// Ring layout of the descriptor: ring r holds the neighbours with rho / r0 in [edge_r, edge_{r+1})
+// (the last ring is unbounded), rho the tangential distance from the central point and r0 a
+// cloud-wide radius (the median patch radius), so that all descriptors sample the same scale.
+// Per ring: the mean height and the magnitudes of the first `harmonics` angular Fourier
+// coefficients of the heights (2 |mean(h e^{i q phi})|), which do not depend on the rotation of the
+// tangent axes about the normal. The central point is left out: its own noise must not decide
+// which patches look like it.
+struct Height_ring_layout
+{
+  static constexpr std::size_t rings = 4;
+  static constexpr std::size_t harmonics = 2;
+  static constexpr std::size_t dimension = rings * (1 + harmonics);
+  std::array<double, rings> edges = {{0., 0.35, 0.6, 0.8}};
+};
+
+typedef std::array<double, Height_ring_layout::dimension> Height_ring_descriptor;
+
+// Descriptor of patch `centre`, and in `counts` the number of points behind each component (half
+// the ring count for a harmonic, whose two coefficients share the ring's points) for the noise
+// normalisation of `normal_noise_estimation.h`.
+inline Height_ring_descriptor height_ring_descriptor(const std::vector<Eigen::Vector3d>& points,
+                                                     const Index* begin, const Index* end, Index centre,
+                                                     const Oriented_frame& f, double r0,
+                                                     const Height_ring_layout& layout,
+                                                     Height_ring_descriptor& counts)
+{
+  constexpr std::size_t R = Height_ring_layout::rings, H = Height_ring_layout::harmonics;
+  std::array<double, R> sum_h{}, cnt{};
+  std::array<std::array<double, H>, R> re{}, im{};
+  const Eigen::Vector3d& p = points[centre];
+  for(const Index* it = begin; it != end; ++it)
+  {
+    if(*it == centre)
+      continue;
+    const Eigen::Vector3d d = points[*it] - p;
+    const double u = d.dot(f.tangent1), v = d.dot(f.tangent2);
+    const double h = (points[*it] - f.mean).dot(f.normal);
+    const double rho = std::sqrt(u * u + v * v) / r0;
+    std::size_t r = 0;
+    while(r + 1 < R && rho >= layout.edges[r + 1])
+      ++r;
+    sum_h[r] += h;
+    cnt[r] += 1.;
+    const double phi = std::atan2(v, u);
+    for(std::size_t q = 0; q < H; ++q)
+    {
+      re[r][q] += h * std::cos(double(q + 1) * phi);
+      im[r][q] += h * std::sin(double(q + 1) * phi);
+    }
+  }
+  Height_ring_descriptor d{};
+  std::size_t k = 0;
+  for(std::size_t r = 0; r < R; ++r)
+  {
+    const double c = (std::max)(cnt[r], 1.);
+    counts[k] = cnt[r];
+    d[k++] = sum_h[r] / c;
+    for(std::size_t q = 0; q < H; ++q)
+    {
+      counts[k] = 0.5 * cnt[r];
+      d[k++] = 2. * std::sqrt(re[r][q] * re[r][q] + im[r][q] * im[r][q]) / c;
+    }
+  }
+  return d;
+}
+
+// Median of the patch radii: the ring scale r0 shared by all descriptors.
+inline double median_radius(const std::vector<Height_fit>& fits)
+{
+  std::vector<double> r(fits.size());
+  for(std::size_t i = 0; i < fits.size(); ++i)
+    r[i] = fits[i].radius;
+  if(r.empty())
+    return 0.;
+  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+  return r[r.size() / 2];
+}
+
+template <typename ConcurrencyTag>
+std::vector<Height_fit> compute_height_fits(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+                                            const std::vector<Oriented_frame>& frames)
+{
+  std::vector<Height_fit> fits(points.size());
+  std::vector<Index> ids(points.size());
+  for(std::size_t i = 0; i < ids.size(); ++i)
+    ids[i] = Index(i);
+  // A first pass for the conditioning scale, then the fits: the scale only changes rounding.
+  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
+  {
+    double r = 0.;
+    for(const Index* it = patches.begin(i); it != patches.end(i); ++it)
+      r = (std::max)(r, (points[*it] - points[i]).norm());
+    fits[i].radius = r;
+    return true;
+  });
+  const double scale = median_radius(fits);
+  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
+  {
+    fits[i] = fit_height(points, patches.begin(i), patches.end(i), i, frames[i], scale);
+    return true;
+  });
+  return fits;
+}
+
+template <typename ConcurrencyTag>
+std::vector<Height_ring_descriptor>
+compute_height_ring_descriptors(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+                                const std::vector<Oriented_frame>& frames, double r0,
+                                std::vector<Height_ring_descriptor>& counts,
+                                const Height_ring_layout& layout = Height_ring_layout())
+{
+  std::vector<Height_ring_descriptor> d(points.size());
+  counts.assign(points.size(), Height_ring_descriptor());
+  std::vector<Index> ids(points.size());
+  for(std::size_t i = 0; i < ids.size(); ++i)
+    ids[i] = Index(i);
+  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
+  {
+    d[i] = height_ring_descriptor(points, patches.begin(i), patches.end(i), i, frames[i], r0, layout, counts[i]);
+    return true;
+  });
+  return d;
+}
+
+} // namespace Nonlocal_smoothing
+} // namespace internal
+} // namespace Point_set_processing_3
+} // namespace CGAL
+/// \endcond
+
+#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_HEIGHT_RING_DESCRIPTOR_H

@@ -1,0 +1,131 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_HEIGHT_UPDATE_H
+#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_HEIGHT_UPDATE_H
+
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/height_ring_descriptor.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/oriented_frames.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+/// \cond SKIP_IN_MANUAL
+namespace CGAL {
+namespace Point_set_processing_3 {
+namespace internal {
+namespace Nonlocal_smoothing {
+
+// Which patches feed the non-local mean of residuals (the ablation of research/NOTES.md).
+enum class Normal_height_peers
+{
+  SIMILAR,   // the search window minus the own patch, Gaussian weights on descriptor distance
+  NEAREST,   // the own patch (K nearest), uniform weights: a purely local second pass
+  WINDOW,    // the search window minus the own patch, uniform weights (similarity switched off)
+  ALL        // every point, uniform weights
+};
+
+struct Normal_height_parameters
+{
+  // Gaussian weight exp(-d^2 / (2 bandwidth 2 D)) on the squared distance d^2 of noise-normalised
+  // descriptors (same shape: d^2 about 2 D).
+  double bandwidth = 1.;
+  // Wiener-like shrinkage m -> m^3 / (m^2 + shrinkage var(m)): a correction that does not stand out
+  // from the noise of the weighted mean is mostly dropped, so flat and smooth regions stay at the
+  // local fit and only consistent fit biases (edges, corners, high curvature) are corrected.
+  double shrinkage = 4.;
+  double residual_spread = 0.;  // from `residual_spread()`
+  double damping = 1.;          // fraction of the move applied
+  Normal_height_peers peers = Normal_height_peers::SIMILAR;
+  double global_mean_residual = 0.; // for Normal_height_peers::ALL
+};
+
+struct Normal_height_result
+{
+  Eigen::Vector3d position;
+  double effective_peers = 0.; // Kish effective sample size (sum w)^2 / sum w^2
+};
+
+inline double squared_distance(const Height_ring_descriptor& a, const Height_ring_descriptor& b)
+{
+  double s = 0.;
+  for(std::size_t k = 0; k < a.size(); ++k)
+    s += (a[k] - b[k]) * (a[k] - b[k]);
+  return s;
+}
+
+// The update of point i along its oriented normal n_i. The local quadric puts the surface at height
+// a_i over i's plane; the fit is biased where the surface is not a quadric at the patch scale (sharp
+// edges, corners, fine detail). The bias is estimated as the weighted mean of the observed centre
+// residuals r_j = c_j - a_j of the peer patches, whose own noise averages out, and added back:
+//   t_i = a_i + shrink(sum_j w_ij r_j / sum_j w_ij),   p_i <- p_i + damping (t_i - c_i) n_i.
+// Peers exclude i's own patch: their points' noise is in a_i already and would be added back.
+// The update is invariant under a flip of n_i (a, c and r change sign together); the orientation
+// only matters to the descriptors, hence to the weights.
+// `window` and `patch` are rows of the search-window and patch neighbourhoods of i.
+inline Normal_height_result
+normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
+                     const Index* window_begin, const Index* window_end,
+                     const Index* patch_begin, const Index* patch_end,
+                     const std::vector<Oriented_frame>& frames, const std::vector<Height_fit>& fits,
+                     const std::vector<Height_ring_descriptor>& descriptors,
+                     const Normal_height_parameters& param,
+                     std::vector<Index>& scratch)
+{
+  const Height_fit& fi = fits[i];
+  double sw = 0., sw2 = 0., swr = 0.;
+  if(param.peers == Normal_height_peers::NEAREST)
+  {
+    for(const Index* it = patch_begin; it != patch_end; ++it)
+    {
+      sw += 1.; sw2 += 1.;
+      swr += fits[*it].centre_height - fits[*it].fitted_height;
+    }
+  }
+  else if(param.peers == Normal_height_peers::ALL)
+  {
+    sw = sw2 = 1.;
+    swr = param.global_mean_residual;
+  }
+  else
+  {
+    scratch.assign(patch_begin, patch_end);
+    std::sort(scratch.begin(), scratch.end());
+    const double inv = 1. / (2. * param.bandwidth * 2. * double(Height_ring_layout::dimension));
+    for(const Index* it = window_begin; it != window_end; ++it)
+    {
+      if(std::binary_search(scratch.begin(), scratch.end(), *it))
+        continue;
+      const double w = param.peers == Normal_height_peers::SIMILAR
+                         ? std::exp(-squared_distance(descriptors[i], descriptors[*it]) * inv)
+                         : 1.;
+      sw += w; sw2 += w * w;
+      swr += w * (fits[*it].centre_height - fits[*it].fitted_height);
+    }
+  }
+  double correction = 0.;
+  Normal_height_result result;
+  if(sw > 0.)
+  {
+    const double m = swr / sw;
+    const double var = param.residual_spread * param.residual_spread * sw2 / (sw * sw);
+    const double den = m * m + param.shrinkage * var;
+    correction = den > 0. ? m * m * m / den : 0.;
+    result.effective_peers = sw * sw / sw2;
+  }
+  const double target = fi.fitted_height + correction;
+  result.position = points[i] + param.damping * (target - fi.centre_height) * frames[i].normal;
+  return result;
+}
+
+} // namespace Nonlocal_smoothing
+} // namespace internal
+} // namespace Point_set_processing_3
+} // namespace CGAL
+/// \endcond
+
+#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_HEIGHT_UPDATE_H

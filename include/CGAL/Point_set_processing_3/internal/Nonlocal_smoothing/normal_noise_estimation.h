@@ -1,0 +1,78 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_NOISE_ESTIMATION_H
+#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_NOISE_ESTIMATION_H
+
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/height_ring_descriptor.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+/// \cond SKIP_IN_MANUAL
+namespace CGAL {
+namespace Point_set_processing_3 {
+namespace internal {
+namespace Nonlocal_smoothing {
+
+inline double median_of(std::vector<double> v)
+{
+  if(v.empty())
+    return 0.;
+  const std::size_t m = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + m, v.end());
+  return v[m];
+}
+
+// Noise level along the normal: the median over patches of the quadric fit's dof-corrected RMS
+// residual. Smooth patches, the majority, fit a quadric up to the noise, so the median ignores the
+// patches across sharp features, whose residuals also hold the shape. On a sampled surface with
+// Gaussian noise of standard deviation sigma this is within a few percent of sigma (see
+// research/NOTES.md), which lets every later scale follow the data instead of a user threshold.
+inline double estimate_normal_noise(const std::vector<Height_fit>& fits)
+{
+  std::vector<double> r(fits.size());
+  for(std::size_t i = 0; i < fits.size(); ++i)
+    r[i] = fits[i].rms_residual;
+  return median_of(r);
+}
+
+// Robust spread of the centre residuals c_i - a_i (1.4826 x median absolute value, the Gaussian
+// standard deviation for pure noise): the noise of one residual in the non-local mean.
+inline double residual_spread(const std::vector<Height_fit>& fits)
+{
+  std::vector<double> r(fits.size());
+  for(std::size_t i = 0; i < fits.size(); ++i)
+    r[i] = std::abs(fits[i].centre_height - fits[i].fitted_height);
+  return 1.4826 * median_of(r);
+}
+
+// Rescales descriptors to noise units: component k is divided by sigma / sqrt(m_k), m_k the median
+// number of points behind it, i.e. by the standard deviation a ring mean of pure noise would have.
+// Two patches of the same shape are then at squared distance about 2 x dimension, whatever the
+// noise level and the density.
+inline void normalize_descriptors(std::vector<Height_ring_descriptor>& descriptors,
+                                  const std::vector<Height_ring_descriptor>& counts, double sigma)
+{
+  const std::size_t D = Height_ring_layout::dimension;
+  if(!(sigma > 0.))
+    return;
+  for(std::size_t k = 0; k < D; ++k)
+  {
+    std::vector<double> c(counts.size());
+    for(std::size_t i = 0; i < counts.size(); ++i)
+      c[i] = counts[i][k];
+    const double scale = std::sqrt((std::max)(median_of(c), 1.)) / sigma;
+    for(Height_ring_descriptor& d : descriptors)
+      d[k] *= scale;
+  }
+}
+
+} // namespace Nonlocal_smoothing
+} // namespace internal
+} // namespace Point_set_processing_3
+} // namespace CGAL
+/// \endcond
+
+#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_NOISE_ESTIMATION_H
