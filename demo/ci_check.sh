@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds CGAL's Polyhedron demo (from Debian's libcgal-demo sources) with the non-local
-# smoothing plugin, starts it under Xvfb, smooths a noisy cube with the plugin and checks
-# that the points moved toward the cube's surface. Exits non-zero on any failure.
+# smoothing plugin, starts it under Xvfb, smooths a noisy square tube with the plugin and
+# checks that the points moved toward the tube's surface. Exits non-zero on any failure.
 #
 #   bash demo/ci_check.sh                 # from the repository root, as root (apt-get)
 #
@@ -58,7 +58,8 @@ demo=$demo_dir/Polyhedron_3
 work=$build/demo_check
 rm -rf "$work" && mkdir -p "$work"
 cd "$work"   # the demo reads autostart.js and writes nothing else in its working directory
-python3 "$repo/demo/scripts/make_noisy_cube.py" cube.xyz --points 6000 --noise 0.005 --seed 1
+# A noisy square tube (a cube without its z faces): seen along z, its outline shows the noise.
+python3 "$repo/demo/scripts/make_noisy_cube.py" tube.xyz --open-ends --points 6000 --noise 0.005 --seed 1
 
 # Own Xvfb with a known display, so that xdotool and import can reach it.
 export HOME=$work/home XDG_RUNTIME_DIR=$work/runtime
@@ -79,33 +80,65 @@ trap cleanup EXIT
 for _ in $(seq 50); do xdpyinfo > /dev/null 2>&1 && break; sleep 0.2; done
 xdpyinfo > /dev/null 2>&1 || fail "Xvfb did not start on $DISPLAY"
 
-# Keep the run independent of a user's demo settings (blacklist, loaders, ...).
+# Fresh demo settings: independent of a user's (plugin blacklist, loaders, ...), with a window
+# that fits the screen and points large enough to be seen on the screenshots.
 export XDG_CONFIG_HOME=$work/config
-# The demo's own IO plugin reads the .xyz file; ours is found next to the executable.
+mkdir -p "$XDG_CONFIG_HOME/GeometryFactory"
+printf '[General]\npoints_size=3\n\n[MainWindow]\npos=@Point(0 0)\nsize=@Size(1280 900)\n' \
+  > "$XDG_CONFIG_HOME/GeometryFactory/Polyhedron_3 demo.conf"
+
+# 1. Scripted run. The demo's own XYZ IO plugin reads the file; ours is found next to the
+# executable and is the script object `nonlocal_smoothing_plugin`.
 step "scripted run: smooth_selected_item(K=30, theta=0.02, 1 iteration, scheme 1)"
 script_smooth='if(!nonlocal_smoothing_plugin.smooth_selected_item(30, 0.02, 1, 1)) throw "smoothing failed";'
 script_save='if(!nonlocal_smoothing_plugin.save_selected_item_as_xyz("'$work'/scripted.xyz")) throw "saving failed";'
-timeout 600 "$demo" --no-autostart cube.xyz "qtscript:$script_smooth" "qtscript:$script_save" \
+timeout 600 "$demo" --no-autostart tube.xyz "qtscript:$script_smooth" "qtscript:$script_save" \
   'qtscript:quit()' > scripted.log 2>&1 || { tail -30 scripted.log; fail "scripted demo run"; }
 grep "Non-local smoothing:" scripted.log || { tail -30 scripted.log; fail "no smoothing report"; }
-python3 "$repo/demo/scripts/compare_point_sets.py" cube.xyz scripted.xyz \
+python3 "$repo/demo/scripts/compare_point_sets.py" --open-ends tube.xyz scripted.xyz \
   || fail "scripted run: the points were not smoothed"
 
-step "interactive run: Operations > Point Set Processing > Non-local position smoothing"
-# The dialog's exec() runs inside the 'qtscript:' argument: the next argument (saving)
-# is only evaluated once the dialog is closed and the smoothing done.
-"$demo" --no-autostart cube.xyz 'qtscript:camera.setOrientation(0.6, -0.45); viewer.update();' \
-  'qtscript:actionNonlocalSmoothing.trigger()' \
-  'qtscript:nonlocal_smoothing_plugin.save_selected_item_as_xyz("'$work'/interactive.xyz"); camera.setOrientation(0.6, -0.45); viewer.update();' \
+# 2. Screenshots of the input and of the menu (cosmetic: only warns on failure).
+step "screenshots of the input and of Operations > Point Set Processing"
+ortho='viewer.SetOrthoProjection(true)'   # the tube seen along z as a square outline
+"$demo" --no-autostart tube.xyz "qtscript:$ortho" > menu.log 2>&1 &
+demo_pid=$!
+if timeout 60 xdotool search --sync --onlyvisible --name "CGAL Polyhedron Demo" > /dev/null 2>&1; then
+  sleep 2
+  import -window root before.png
+  # Menu positions for the 1280x900 window set above.
+  xdotool mousemove 121 10 click 1 && sleep 1 && xdotool mousemove 175 59 click 1 && sleep 1 \
+    && import -window root -crop 560x110+0+0 +repage menu.png \
+    || echo "warning: no menu screenshot"
+else
+  echo "warning: the main window did not show up for the screenshots"
+fi
+kill "$demo_pid" 2> /dev/null || true
+wait "$demo_pid" 2> /dev/null || true
+demo_pid=
+
+# 3. Interactive run: the menu action opens the real dialog; Return accepts its defaults.
+# The dialog's exec() runs inside the 'qtscript:' argument: the next argument (saving) is
+# only evaluated once the dialog is closed and the smoothing done.
+step "interactive run: the action's dialog, accepted with Return"
+"$demo" --no-autostart tube.xyz "qtscript:$ortho" 'qtscript:actionNonlocalSmoothing.trigger()' \
+  'qtscript:nonlocal_smoothing_plugin.save_selected_item_as_xyz("'$work'/interactive.xyz")' \
   > interactive.log 2>&1 &
 demo_pid=$!
 dialog=$(timeout 120 xdotool search --sync --onlyvisible --name "Non-local Position Smoothing" | head -1) \
   || { tail -30 interactive.log; fail "the dialog did not open"; }
 sleep 1
 import -window root dialog.png
-xdotool windowactivate --sync "$dialog" 2> /dev/null || xdotool windowfocus --sync "$dialog" || true
-xdotool key --window "$dialog" Return
-for _ in $(seq 600); do [[ -s interactive.xyz ]] && break; kill -0 "$demo_pid" 2> /dev/null || break; sleep 1; done
+import -window "$dialog" dialog_only.png || echo "warning: no screenshot of the dialog alone"
+# No window manager: the modal dialog has the keyboard focus (checked, not assumed).
+[[ $(xdotool getwindowfocus getwindowname) == "Non-local Position Smoothing" ]] \
+  || xdotool windowfocus --sync "$dialog"
+xdotool key Return
+for _ in $(seq 600); do
+  [[ -s interactive.xyz ]] && break
+  kill -0 "$demo_pid" 2> /dev/null || break
+  sleep 1
+done
 [[ -s interactive.xyz ]] || { tail -30 interactive.log; fail "interactive run: no result saved"; }
 sleep 2
 import -window root result.png
@@ -113,11 +146,22 @@ kill "$demo_pid" 2> /dev/null || true
 wait "$demo_pid" 2> /dev/null || true
 demo_pid=
 grep "Non-local smoothing:" interactive.log || { tail -30 interactive.log; fail "no smoothing report"; }
-python3 "$repo/demo/scripts/compare_point_sets.py" cube.xyz interactive.xyz \
+python3 "$repo/demo/scripts/compare_point_sets.py" --open-ends tube.xyz interactive.xyz \
   || fail "interactive run: the points were not smoothed"
+
+# Before/after close-up of the viewer (same camera: both runs start from the same view).
+if [[ -f before.png ]]; then
+  convert -respect-parentheses \
+          \( before.png -crop 380x380+627+140 +repage -gravity north -splice 0x30 \
+               -pointsize 20 -annotate +0+4 "noisy input (6000 points)" \) \
+          \( result.png -crop 380x380+627+140 +repage -gravity north -splice 0x30 \
+               -pointsize 20 -annotate +0+4 "after non-local smoothing (K=50, theta=0.02)" \) \
+          -bordercolor white -border 5 +append before_after.png \
+    || echo "warning: no before/after image"
+fi
 
 if [[ -n "${NONLOCAL_DEMO_SCREENSHOTS:-}" ]]; then
   mkdir -p "$NONLOCAL_DEMO_SCREENSHOTS"
-  cp dialog.png result.png "$NONLOCAL_DEMO_SCREENSHOTS"/
+  cp dialog.png result.png $(ls menu.png dialog_only.png before_after.png 2> /dev/null) "$NONLOCAL_DEMO_SCREENSHOTS"/
 fi
 step "demo plugin check passed (screenshots in $work)"

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""Checks that the demo plugin smoothed a noisy cube made by make_noisy_cube.py.
+"""Checks that the demo plugin smoothed a noisy cube or tube made by make_noisy_cube.py.
 
 Fails (exit 1) unless: both files are XYZ point sets with the same number of points, all
 coordinates finite, the points moved (mean displacement above --min-displacement bounding-box
-diagonals), and the result is not farther from the cube's surface than the input.
+diagonals), and the result is not farther from the cube's (tube's) surface than the input.
 Standard library only.
 """
 import argparse
@@ -24,12 +24,17 @@ def read_xyz(path):
     return points
 
 
-def distance_to_cube(p):
-    # Distance from p to the surface of [-0.5, 0.5]^3.
-    q = [abs(c) - 0.5 for c in p]
-    outside = math.sqrt(sum(max(c, 0.0) ** 2 for c in q))
-    inside = min(max(q[0], q[1], q[2]), 0.0)
-    return outside + abs(inside)
+def distance_to_faces(p, axes):
+    # Distance from p to the faces of the cube [-0.5, 0.5]^3 normal to the given axes.
+    best = math.inf
+    for axis in axes:
+        for side in (-0.5, 0.5):
+            d2 = (p[axis] - side) ** 2
+            for other in range(3):
+                if other != axis:
+                    d2 += max(abs(p[other]) - 0.5, 0.0) ** 2
+            best = min(best, d2)
+    return math.sqrt(best)
 
 
 def main():
@@ -37,6 +42,8 @@ def main():
     parser.add_argument("input")
     parser.add_argument("result")
     parser.add_argument("--min-displacement", type=float, default=1e-4)
+    parser.add_argument("--open-ends", action="store_true",
+                        help="the input is a square tube (make_noisy_cube.py --open-ends)")
     args = parser.parse_args()
 
     try:
@@ -56,12 +63,13 @@ def main():
     diagonal = math.dist(lo, hi)
     moved = [math.dist(a, b) for a, b in zip(before, after)]
     mean_moved = sum(moved) / len(moved) / diagonal
-    d_before = sum(map(distance_to_cube, before)) / len(before) / diagonal
-    d_after = sum(map(distance_to_cube, after)) / len(after) / diagonal
+    axes = (0, 1) if args.open_ends else (0, 1, 2)
+    d_before = sum(distance_to_faces(p, axes) for p in before) / len(before) / diagonal
+    d_after = sum(distance_to_faces(p, axes) for p in after) / len(after) / diagonal
     print("points: %d" % len(before))
     print("mean displacement: %.3g bbox diagonals (max %.3g), %d of %d points moved"
           % (mean_moved, max(moved) / diagonal, sum(m > 0 for m in moved), len(moved)))
-    print("mean distance to the cube surface: input %.3g, result %.3g bbox diagonals"
+    print("mean distance to the surface: input %.3g, result %.3g bbox diagonals"
           % (d_before, d_after))
     if mean_moved < args.min_displacement:
         print("FAIL: the points did not move")
