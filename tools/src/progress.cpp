@@ -44,7 +44,10 @@ void Progress_reporter::begin(const std::string& stage)
   if(!m_enabled)
     return;
   if(m_terminal)
+  {
     draw(0);
+    m_last_percent = 0;
+  }
 }
 
 void Progress_reporter::update(double fraction)
