@@ -129,6 +129,7 @@ def one_iteration(P, a, sigma_fixed=None, T_fixed=None, log=print):
         T = similar_sets(Z, a.tau, cap=a.cap)
     elif a.sim == "window":
         _, W = cKDTree(P).query(P, k=a.window)
+        W = W[:, a.skip:]
         d2 = ((Z[W] - Z[:, None, :]) ** 2).sum(axis=2)
         if a.weights == "gauss":
             WT = np.exp(-d2 / (2.0 * a.tau * 2.0 * Z.shape[1]))
@@ -154,8 +155,15 @@ def one_iteration(P, a, sigma_fixed=None, T_fixed=None, log=print):
     if val_j is not None:
         if isinstance(T, tuple):
             _, W, WT = T
-            m = (WT * val_j[W]).sum(axis=1) / WT.sum(axis=1)
-            sizes = WT.sum(axis=1)
+            sw = WT.sum(axis=1)
+            m = (WT * val_j[W]).sum(axis=1) / sw
+            sizes = sw
+            if a.shrink > 0 and a.update == "resid":
+                # Wiener-style shrinkage of the correction: keep it only where it stands out
+                # from the noise of a weighted mean of residuals
+                s_r2 = (1.4826 * np.median(np.abs(val_j))) ** 2
+                var_m = s_r2 * (WT ** 2).sum(axis=1) / sw ** 2
+                m = m * m * m / (m * m + a.shrink * var_m + 1e-300)
         elif T is None:
             m = np.full(N, val_j.mean())
             sizes = np.full(N, N)
@@ -184,6 +192,8 @@ def main():
     ap.add_argument("--tau", type=float, default=1.5)
     ap.add_argument("--window", type=int, default=200)
     ap.add_argument("--weights", default="hard", choices=["hard", "gauss"])
+    ap.add_argument("--shrink", type=float, default=0.0)
+    ap.add_argument("--skip", type=int, default=0)
     ap.add_argument("--cap", type=int, default=0)
     ap.add_argument("--sim", default="desc", choices=["desc", "knn", "all", "self", "window"])
     ap.add_argument("--update", default="plane", choices=["plane", "resid", "fit", "jet"])

@@ -65,10 +65,18 @@ inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const I
     fit.rms_residual = n > 3 ? std::sqrt(hh / double(n - 3)) : 0.;
     return fit;
   }
-  ata.diagonal().array() += 1e-12 * (ata.trace() + 1.);
+  ata.diagonal().array() += 1e-14 * (ata.trace() + 1.);
   const Eigen::Matrix<double, 6, 1> coef = ata.ldlt().solve(atb);
-  // sum of squared residuals = h.h - coef.(A^T h) at the least-squares solution
-  const double ssr = (std::max)(0., hh - coef.dot(atb));
+  // Residuals summed explicitly: h.h - coef.(A^T h) would cancel catastrophically on exact data.
+  double ssr = 0.;
+  for(const Index* it = begin; it != end; ++it)
+  {
+    const Eigen::Vector3d d = points[*it] - p;
+    const double u = d.dot(f.tangent1) * inv, v = d.dot(f.tangent2) * inv;
+    const double h = (points[*it] - f.mean).dot(f.normal);
+    const double r = h - (coef[0] + coef[1] * u + coef[2] * v + coef[3] * u * u + coef[4] * u * v + coef[5] * v * v);
+    ssr += r * r;
+  }
   fit.fitted_height = coef[0];
   fit.rms_residual = std::sqrt(ssr / double(n - 6));
   return fit;

@@ -1,0 +1,97 @@
+// The normal-height update against a brute-force evaluation of its formula, and its invariants:
+// points on an exact quadric do not move, flipping a normal does not change the result, the own
+// patch is excluded from the peers, and the shrinkage drops insignificant corrections.
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normal_height_update.h>
+
+#include "test_support.h"
+
+#include <cmath>
+#include <vector>
+
+namespace NL = CGAL::Point_set_processing_3::internal::Nonlocal_smoothing;
+
+int main()
+{
+  // Five points; point 0's patch is {0, 1}, its window {0, 1, 2, 3, 4}: the peers are 2, 3, 4.
+  std::vector<Eigen::Vector3d> p(5, Eigen::Vector3d::Zero());
+  for(std::size_t i = 0; i < 5; ++i) p[i] = Eigen::Vector3d(double(i), 0., 0.3 * double(i));
+  std::vector<NL::Oriented_frame> frames(5);
+  std::vector<NL::Height_fit> fits(5);
+  std::vector<NL::Height_ring_descriptor> desc(5);
+  const double c[5] = {0.2, 0.1, -0.3, 0.4, 0.25}, a[5] = {0.05, 0., 0.1, 0.1, 0.05};
+  for(std::size_t i = 0; i < 5; ++i)
+  {
+    fits[i].centre_height = c[i];
+    fits[i].fitted_height = a[i];
+    desc[i].fill(0.);
+    desc[i][0] = double(i);
+  }
+  const std::vector<NL::Index> window = {0, 1, 2, 3, 4}, patch = {0, 1};
+  std::vector<NL::Index> scratch;
+  NL::Normal_height_parameters par;
+  par.bandwidth = 0.5;
+  par.shrinkage = 2.;
+  par.residual_spread = 0.1;
+
+  // brute force
+  const double D = double(NL::Height_ring_layout::dimension);
+  double sw = 0., sw2 = 0., swr = 0.;
+  for(int j = 2; j < 5; ++j)
+  {
+    const double w = std::exp(-double(j * j) / (2. * 0.5 * 2. * D));
+    sw += w; sw2 += w * w; swr += w * (c[j] - a[j]);
+  }
+  const double m = swr / sw, var = 0.01 * sw2 / (sw * sw);
+  const double target = a[0] + m * m * m / (m * m + 2. * var);
+  const Eigen::Vector3d expected = p[0] + (target - c[0]) * frames[0].normal;
+  NL::Normal_height_result r = NL::normal_height_update(0, p, window.data(), window.data() + 5, patch.data(),
+                                                        patch.data() + 2, frames, fits, desc, par, scratch);
+  NL_CHECK((r.position - expected).norm() < 1e-14);
+  NL_CHECK_NEAR(r.effective_peers, sw * sw / sw2, 1e-12);
+
+  // Flipping every frame flips every height: the new position is the same.
+  {
+    std::vector<NL::Oriented_frame> g = frames;
+    std::vector<NL::Height_fit> h = fits;
+    for(std::size_t i = 0; i < 5; ++i)
+    {
+      NL::flip(g[i]);
+      h[i].centre_height = -h[i].centre_height;
+      h[i].fitted_height = -h[i].fitted_height;
+    }
+    const NL::Normal_height_result s = NL::normal_height_update(0, p, window.data(), window.data() + 5,
+                                                                patch.data(), patch.data() + 2, g, h, desc, par, scratch);
+    NL_CHECK((s.position - r.position).norm() < 1e-14);
+  }
+
+  // Zero residuals everywhere (an exact quadric): the point moves to its fit, here onto itself.
+  {
+    std::vector<NL::Height_fit> h(5);
+    for(NL::Height_fit& f : h) { f.centre_height = 0.3; f.fitted_height = 0.3; }
+    const NL::Normal_height_result s = NL::normal_height_update(0, p, window.data(), window.data() + 5,
+                                                                patch.data(), patch.data() + 2, frames, h, desc, par, scratch);
+    NL_CHECK((s.position - p[0]).norm() < 1e-15);
+  }
+
+  // NEAREST: uniform mean over the own patch {0, 1}; no shrinkage.
+  {
+    NL::Normal_height_parameters q = par;
+    q.peers = NL::Normal_height_peers::NEAREST;
+    q.shrinkage = 0.;
+    const NL::Normal_height_result s = NL::normal_height_update(0, p, window.data(), window.data() + 5,
+                                                                patch.data(), patch.data() + 2, frames, fits, desc, q, scratch);
+    const double t = a[0] + 0.5 * ((c[0] - a[0]) + (c[1] - a[1]));
+    NL_CHECK((s.position - (p[0] + (t - c[0]) * frames[0].normal)).norm() < 1e-14);
+  }
+
+  // A correction far below the noise of its mean is dropped almost entirely by the shrinkage.
+  {
+    NL::Normal_height_parameters q = par;
+    q.residual_spread = 100.;
+    const NL::Normal_height_result s = NL::normal_height_update(0, p, window.data(), window.data() + 5,
+                                                                patch.data(), patch.data() + 2, frames, fits, desc, q, scratch);
+    const Eigen::Vector3d local = p[0] + (a[0] - c[0]) * frames[0].normal;
+    NL_CHECK((s.position - local).norm() < 1e-6);
+  }
+  return nonlocal_test_result();
+}

@@ -1,0 +1,83 @@
+// Noise level from quadric residuals: a noisy sampled sphere gives back the noise's standard
+// deviation; a noise-free one gives ~0; descriptor normalisation divides by sigma / sqrt(count).
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normal_noise_estimation.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/oriented_frames.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+
+#include "test_support.h"
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace NL = CGAL::Point_set_processing_3::internal::Nonlocal_smoothing;
+
+// Deterministic normal deviates (splitmix64 + Box-Muller), independent of the standard library.
+struct Rng
+{
+  std::uint64_t s;
+  double uniform()
+  {
+    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return (double(z >> 11) + 0.5) / 9007199254740992.;
+  }
+  double normal() { return std::sqrt(-2. * std::log(uniform())) * std::cos(2. * M_PI * uniform()); }
+};
+
+static double estimate(double sigma)
+{
+  Rng rng{42};
+  std::vector<Eigen::Vector3d> p;
+  const std::size_t n = 4000;
+  const double golden = M_PI * (3. - std::sqrt(5.));
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const double z = 1. - 2. * (double(i) + 0.5) / double(n), s = std::sqrt(1. - z * z);
+    const Eigen::Vector3d q(s * std::cos(golden * double(i)), s * std::sin(golden * double(i)), z);
+    p.push_back(q + sigma * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()));
+  }
+  const NL::Patches patches = NL::compute_patches<CGAL::Sequential_tag>(p, 40, 0.);
+  const std::vector<NL::Oriented_frame> frames = NL::compute_pca_frames<CGAL::Sequential_tag>(p, patches);
+  const std::vector<NL::Height_fit> fits = NL::compute_height_fits<CGAL::Sequential_tag>(p, patches, frames);
+  return NL::estimate_normal_noise(fits);
+}
+
+int main()
+{
+  NL_CHECK(estimate(0.) < 1e-4);
+  const double s = estimate(0.01);
+  std::cout << "sigma 0.01 estimated as " << s << std::endl;
+  NL_CHECK(std::abs(s - 0.01) < 0.001);
+  const double t = estimate(0.03);
+  std::cout << "sigma 0.03 estimated as " << t << std::endl;
+  NL_CHECK(std::abs(t - 0.03) < 0.003);
+
+  // residual spread: 1.4826 x median |c - a|
+  {
+    std::vector<NL::Height_fit> fits(3);
+    fits[0].centre_height = 1.; fits[0].fitted_height = 0.;   // 1
+    fits[1].centre_height = -2.; fits[1].fitted_height = 0.;  // 2
+    fits[2].centre_height = 0.5; fits[2].fitted_height = 0.;  // 0.5
+    NL_CHECK_NEAR(NL::residual_spread(fits), 1.4826, 1e-12);
+    fits[0].rms_residual = 3.; fits[1].rms_residual = 1.; fits[2].rms_residual = 2.;
+    NL_CHECK_NEAR(NL::estimate_normal_noise(fits), 2., 0.);
+  }
+
+  // normalisation: component k scaled by sqrt(median count k) / sigma
+  {
+    std::vector<NL::Height_ring_descriptor> d(3), c(3);
+    for(std::size_t i = 0; i < 3; ++i)
+      for(std::size_t k = 0; k < d[i].size(); ++k)
+      {
+        d[i][k] = double(i + 1);
+        c[i][k] = k == 0 ? double(4 * (i + 1)) : 9.; // median count: 8 for k = 0, 9 otherwise
+      }
+    NL::normalize_descriptors(d, c, 0.5);
+    NL_CHECK_NEAR(d[1][0], 2. * std::sqrt(8.) / 0.5, 1e-12);
+    NL_CHECK_NEAR(d[2][3], 3. * 3. / 0.5, 1e-12);
+  }
+  return nonlocal_test_result();
+}
