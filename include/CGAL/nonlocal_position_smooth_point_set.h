@@ -156,6 +156,13 @@ inline std::vector<Index> iota_indices(std::size_t n)
        \cgalParamType{a model of `RpcaTraits`}
        \cgalParamDefault{`CGAL::Eigen_rpca_traits()`}
      \cgalParamNEnd
+     \cgalParamNBegin{descriptor_frame}
+       \cgalParamDescription{the axes in which patches are written before their robust PCA;
+                             `CGAL::Nonlocal_smoothing::parameters::descriptor_frame()`}
+       \cgalParamType{`CGAL::Nonlocal_smoothing::Descriptor_frame`}
+       \cgalParamDefault{`Descriptor_frame::PRINCIPAL_AXES`, which makes the result rotation-equivariant;
+                         `Descriptor_frame::INPUT_AXES` reproduces the paper's reference implementation}
+     \cgalParamNEnd
      \cgalParamNBegin{callback}
        \cgalParamDescription{a mechanism to get feedback on the advancement of the algorithm
                              while it's running and to interrupt it if needed}
@@ -214,6 +221,9 @@ nonlocal_position_smooth_point_set(PointRange& points,
                                                    Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES);
   const std::size_t cap = choose_parameter(get_parameter(np, NLnp::maximum_similar_patches), std::size_t(0));
   const Rpca rpca = choose_parameter<Rpca>(get_parameter(np, NLnp::rpca_traits));
+  const bool principal_axes = choose_parameter(get_parameter(np, NLnp::descriptor_frame),
+                                               Nonlocal_smoothing::Descriptor_frame::PRINCIPAL_AXES)
+                              == Nonlocal_smoothing::Descriptor_frame::PRINCIPAL_AXES;
   const std::function<bool(double)>& callback = choose_parameter(get_parameter(np, internal_np::callback),
                                                                  std::function<bool(double)>());
 
@@ -277,7 +287,7 @@ nonlocal_position_smooth_point_set(PointRange& points,
     if(!search || scheme == Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES)
     {
       search.reset();
-      descriptors = NL::compute_rpca_descriptors<ConcurrencyTag>(positions, patches, rpca, advance);
+      descriptors = NL::compute_rpca_descriptors<ConcurrencyTag>(positions, patches, rpca, principal_axes, advance);
       is.times.descriptors = watch.lap();
       if(stop) break;
       search.reset(new NL::Similar_patch_search<3>(descriptors, theta));

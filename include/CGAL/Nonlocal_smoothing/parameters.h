@@ -45,6 +45,18 @@ enum class Descriptor
 };
 
 /// \ingroup PkgNonlocalSmoothingRef
+/// The axes in which a patch is written before its robust PCA. The \f$\ell_1\f$ norm of RPCA's sparse
+/// part depends on the axes, so descriptors computed on the input's axes change when the input is
+/// rotated; in the patch's own principal axes they do not.
+enum class Descriptor_frame
+{
+  /// The patch's principal axes (eigenvectors of its covariance): rotation-invariant descriptors.
+  PRINCIPAL_AXES,
+  /// The input's coordinate axes, as the paper's description and the reference implementation.
+  INPUT_AXES
+};
+
+/// \ingroup PkgNonlocalSmoothingRef
 /// How the aligned central points of the similar patches move the query point.
 enum class Update_rule
 {
@@ -68,6 +80,7 @@ enum maximum_similar_patches_t { maximum_similar_patches };
 enum frame_orientation_t { frame_orientation };
 enum descriptor_t { descriptor };
 enum update_rule_t { update_rule };
+enum descriptor_frame_t { descriptor_frame };
 
 } // namespace internal_np
 /// \endcond
@@ -136,6 +149,7 @@ CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(maximum_similar_patches)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(frame_orientation)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(descriptor)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(update_rule)
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(descriptor_frame)
 /// @}
 
 #undef CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER

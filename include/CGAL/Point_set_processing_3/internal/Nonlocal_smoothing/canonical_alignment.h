@@ -47,9 +47,8 @@ struct alignas(64) Canonical_patch
   // Bit q: octant q holds at least 3 points; octants with fewer contribute 0 to sigma.
   unsigned char valid_octants = 0;
 
-  // Rows: eigenvectors of the patch covariance M M^T, eigenvalue decreasing, each signed so that its
-  // largest-magnitude component is positive (the paper leaves the sign free; this makes it
-  // deterministic). This is the paper's map F: canonical = frame * (p - mean).
+  // Rows: eigenvectors of the patch covariance M M^T, eigenvalue decreasing, signed as explained at
+  // signed_eigenframe(). This is the paper's map F: canonical = frame * (p - mean).
   Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
 };
@@ -71,18 +70,32 @@ inline const double* octant_weights(unsigned char mask)
   return table.w[mask];
 }
 
-inline Eigen::Matrix3d signed_eigenframe(const Eigen::Matrix3d& covariance)
+// Rows: the eigenvectors of the covariance of `centred` (one point per column), eigenvalue
+// decreasing. The paper leaves their signs free; the octant test is indifferent to them except in
+// ties (e.g. when the octants valid in two patches never face each other, all 8 flips score 0),
+// where the first flip wins. Signing each axis by the patch's own third moment along it (positive
+// skew) makes those choices intrinsic to the patch, hence rotation-equivariant; an axis without a
+// clear skew falls back to "largest component positive", which is at least deterministic.
+inline Eigen::Matrix3d signed_eigenframe(const Eigen::Matrix<double, 3, Eigen::Dynamic>& centred)
 {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(covariance);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(centred * centred.transpose());
   Eigen::Matrix3d frame;
   for(int r = 0; r < 3; ++r)
   {
     Eigen::Vector3d v = es.eigenvectors().col(2 - r);
-    Eigen::Index k;
-    v.cwiseAbs().maxCoeff(&k);
-    if(v(k) < 0.)
-      v = -v;
-    frame.row(r) = v.transpose();
+    const Eigen::Array<double, 1, Eigen::Dynamic> t = v.transpose() * centred;
+    const double skew = t.cube().sum();
+    const double scale = t.abs().cube().sum();
+    bool negate;
+    if(std::abs(skew) > 1e-6 * scale)
+      negate = skew < 0.;
+    else
+    {
+      Eigen::Index k;
+      v.cwiseAbs().maxCoeff(&k);
+      negate = v(k) < 0.;
+    }
+    frame.row(r) = (negate ? -v : v).transpose();
   }
   return frame;
 }
@@ -92,7 +105,7 @@ inline Canonical_patch make_canonical_patch(const Eigen::Vector3d& mean,
 {
   Canonical_patch cp;
   cp.mean = mean;
-  cp.frame = signed_eigenframe(centred * centred.transpose());
+  cp.frame = signed_eigenframe(centred);
   const Eigen::Matrix<double, 3, Eigen::Dynamic> canonical = cp.frame * centred;
   cp.centre = canonical.col(0);
 

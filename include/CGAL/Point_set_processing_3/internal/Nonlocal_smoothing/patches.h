@@ -39,7 +39,7 @@ struct Patches
 
 // Patches of `points` with K points each (the point and its K-1 nearest neighbours), through
 // CGAL's KD-tree. With `radius > 0`, as in `jet_smooth_point_set()`, a patch is the points within
-// `radius` (at most K; at least 3 nearest neighbours when the ball is almost empty).
+// `radius` (at most K; at least 3 points when the ball is almost empty).
 template <typename ConcurrencyTag>
 Patches compute_patches(const std::vector<Eigen::Vector3d>& points, unsigned int k, double radius)
 {
@@ -70,14 +70,17 @@ Patches compute_patches(const std::vector<Eigen::Vector3d>& points, unsigned int
     auto output = boost::make_function_output_iterator([&](const typename Query::input_iterator& it)
     {
       const Index j = Index(it - cgal_points.begin());
-      if(n < k)
+      // A radius query that finds too few points is completed by a k-nearest query, which reports
+      // some of the same points again.
+      if(n < k && (radius == 0. || std::find(row, row + n, j) == row + n))
       {
         row[n++] = j;
         has_self = has_self || (j == i);
       }
     });
-    // Neighbor_query reports k+1 points for a k-nearest query (the query point comes first).
-    query.get_iterators(cgal_points[i], k - 1, radius, output, 2);
+    // Neighbor_query reports k+1 points for a k-nearest query (the query point comes first); a
+    // radius query with fewer than 3 points falls back to the 3 nearest neighbours.
+    query.get_iterators(cgal_points[i], k - 1, radius, output, 3);
     // With duplicate points the query may report a twin instead of the point itself; the patch is
     // defined around this point, so it takes the last slot.
     if(!has_self)

@@ -4,6 +4,7 @@
 #ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_RPCA_DESCRIPTORS_H
 #define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_RPCA_DESCRIPTORS_H
 
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/canonical_alignment.h>
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
 #include <CGAL/for_each.h>
 
@@ -19,11 +20,12 @@ namespace Nonlocal_smoothing {
 typedef std::array<double, 3> Rpca_descriptor;
 
 // The paper's patch descriptor: the singular values (decreasing) of the low-rank part of the RPCA of
-// the centred 3 x K patch. `on_done` is called once per patch (progress reporting).
+// the centred 3 x K patch, written in its principal axes (rotation-invariant) or in the input's
+// axes (the paper's literal reading). `on_done` is called once per patch (progress reporting).
 template <typename ConcurrencyTag, typename RpcaTraits, typename OnDone>
 std::vector<Rpca_descriptor>
 compute_rpca_descriptors(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
-                         const RpcaTraits& rpca, const OnDone& on_done)
+                         const RpcaTraits& rpca, bool principal_axes, const OnDone& on_done)
 {
   std::vector<Rpca_descriptor> descriptors(points.size());
   std::vector<Index> ids(points.size());
@@ -35,6 +37,8 @@ compute_rpca_descriptors(const std::vector<Eigen::Vector3d>& points, const Patch
       return false;
     typename RpcaTraits::Matrix centred;
     centred_patch(points, patches, i, centred);
+    if(principal_axes)
+      centred = signed_eigenframe(centred) * centred;
     const auto values = rpca.decompose(centred).singular_values;
     descriptors[i] = {{ double(values[0]), double(values[1]), double(values[2]) }};
     return true;

@@ -1,0 +1,25 @@
+# Unit tests (one per stage), whole-filter behaviour tests, the reference cross-check and the
+# quality tests on CGAL's meshes.
+function(nonlocal_add_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL_nonlocal_smoothing ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "NONLOCAL_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;NONLOCAL_MESH_DIR=${NONLOCAL_MESH_DIR}")
+endfunction()
+
+nonlocal_add_test(test_rpca_traits)
+nonlocal_add_test(test_patches)
+nonlocal_add_test(test_similar_patch_search)
+nonlocal_add_test(test_canonical_alignment)
+nonlocal_add_test(test_canonical_mean_update)
+nonlocal_add_test(test_named_parameters)
+nonlocal_add_test(test_nonlocal_smoothing)
+nonlocal_add_test(test_reference_crosscheck)
+if(TARGET nonlocal_support)
+  nonlocal_add_test(test_quality_real_data nonlocal_support)
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/issue4_tests.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/issue4_tests.cmake)
+endif()

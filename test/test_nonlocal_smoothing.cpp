@@ -1,0 +1,316 @@
+// The whole filter: point types and property maps, kernels, sequential == parallel to the bit,
+// equivariance, iteration schemes, the cap, the callback and bad input.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Point_set_3.h>
+#include <CGAL/nonlocal_position_smooth_point_set.h>
+#include "test_support.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <random>
+#include <tuple>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+typedef Epick::Point_3 Point;
+namespace NL = CGAL::Nonlocal_smoothing;
+namespace NLP = CGAL::Nonlocal_smoothing::parameters;
+
+// A noisy sphere of radius 1 around (3, -2, 5): its error is measurable without a mesh.
+static std::vector<Point> noisy_sphere(std::size_t n, double sigma, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<Point> pts;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    Eigen::Vector3d d(g(rng), g(rng), g(rng));
+    d.normalize();
+    d += sigma * Eigen::Vector3d(g(rng), g(rng), g(rng));
+    pts.emplace_back(3. + d.x(), -2. + d.y(), 5. + d.z());
+  }
+  return pts;
+}
+
+static double sphere_error(const std::vector<Point>& pts)
+{
+  double s = 0.;
+  for(const Point& p : pts)
+    s += std::abs(std::sqrt(CGAL::squared_distance(p, Point(3., -2., 5.))) - 1.);
+  return s / double(pts.size());
+}
+
+static double max_distance(const std::vector<Point>& a, const std::vector<Point>& b)
+{
+  double m = 0.;
+  for(std::size_t i = 0; i < a.size(); ++i)
+    m = (std::max)(m, std::sqrt(CGAL::squared_distance(a[i], b[i])));
+  return m;
+}
+
+template <typename Params>
+static std::vector<Point> smoothed(std::vector<Point> pts, const Params& np)
+{
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(pts, np);
+  return pts;
+}
+
+static const auto base = NLP::combine(NLP::number_of_neighbors(20u), NLP::similarity_threshold(0.02));
+
+static void quality_and_statistics()
+{
+  std::vector<Point> pts = noisy_sphere(3000, 0.02, 1);
+  const double before = sphere_error(pts);
+  const NL::Statistics st = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(pts, base);
+  const double after = sphere_error(pts);
+  std::cout << "sphere error " << before << " -> " << after << ", |T| mean "
+            << st.iterations[0].mean_similar_patches << std::endl;
+  NL_CHECK(after < 0.75 * before);
+  NL_CHECK(st.iterations_done == 1 && !st.interrupted && st.iterations.size() == 1);
+  NL_CHECK(st.number_of_points == 3000 && st.number_of_neighbors == 20);
+  NL_CHECK(st.similarity_threshold == 0.02);
+  NL_CHECK(st.bounding_box_diagonal > 3.3 && st.bounding_box_diagonal < 3.6);
+  const auto& it = st.iterations[0];
+  NL_CHECK(it.min_similar_patches >= 1 && it.min_similar_patches <= it.max_similar_patches);
+  NL_CHECK(it.mean_similar_patches >= double(it.min_similar_patches) &&
+           it.mean_similar_patches <= double(it.max_similar_patches));
+  NL_CHECK(it.mean_displacement > 0. && it.mean_displacement <= it.max_displacement);
+  NL_CHECK(std::abs(st.mean_displacement - it.mean_displacement) < 1e-9);
+}
+
+static void sequential_equals_parallel()
+{
+  const std::vector<Point> pts = noisy_sphere(2500, 0.02, 2);
+  for(auto scheme : { NL::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES, NL::Iteration_scheme::REUSE_FIRST_SEARCH })
+  {
+    const auto np = NLP::combine(base, NLP::iteration_scheme(scheme).number_of_iterations(2u));
+    std::vector<Point> a = pts, b = pts;
+    CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(a, np);
+    CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(b, np);
+    bool same = true;
+    for(std::size_t i = 0; i < a.size(); ++i)
+      same = same && a[i] == b[i];
+    NL_CHECK(same);
+  }
+}
+
+static void equivariance()
+{
+  const std::vector<Point> pts = noisy_sphere(2000, 0.02, 3);
+  const std::vector<Point> ref = smoothed(pts, base);
+  const double diag = 3.5;
+
+  // Translation and uniform scaling: the normalised frame is the same, so results agree to rounding
+  // (a similar pair exactly at the threshold could differ, hence the median check beside the max).
+  auto check_map = [&](const std::function<Point(const Point&)>& map, double scale, double max_tol, const char* what)
+  {
+    std::vector<Point> moved;
+    for(const Point& p : pts)
+      moved.push_back(map(p));
+    const std::vector<Point> out = smoothed(moved, base);
+    std::vector<double> err;
+    for(std::size_t i = 0; i < pts.size(); ++i)
+      err.push_back(std::sqrt(CGAL::squared_distance(out[i], map(ref[i]))) / (scale * diag));
+    std::sort(err.begin(), err.end());
+    std::cout << what << ": median " << err[err.size() / 2] << " max " << err.back() << std::endl;
+    NL_CHECK(err[err.size() / 2] < 1e-9);
+    NL_CHECK(err.back() < max_tol);
+  };
+  check_map([](const Point& p) { return Point(p.x() + 1e3, p.y() - 250., p.z() + 17.5); }, 1., 1e-6, "translation");
+  check_map([](const Point& p) { return Point(p.x() * 1e-3, p.y() * 1e-3, p.z() * 1e-3); }, 1e-3, 1e-6, "scale");
+  check_map([](const Point& p) { return Point(p.x() * 4e4 - 3., p.y() * 4e4 + 2., p.z() * 4e4); }, 4e4, 1e-6, "both");
+
+  // Rotation: the bounding box changes, hence the unit of theta; with theta rescaled so that the
+  // absolute threshold is the same, descriptors (RPCA in principal axes), similar sets and flips
+  // (intrinsically signed frames) are the same, so results agree to rounding.
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1., -2., 0.5).normalized()).toRotationMatrix();
+  auto rotate = [&](const Point& p) { const Eigen::Vector3d q = r * Eigen::Vector3d(p.x(), p.y(), p.z());
+                                      return Point(q.x(), q.y(), q.z()); };
+  std::vector<Point> rotated;
+  for(const Point& p : pts)
+    rotated.push_back(rotate(p));
+  auto diagonal = [](const std::vector<Point>& v) {
+    const CGAL::Bbox_3 b = CGAL::bbox_3(v.begin(), v.end());
+    return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) + CGAL::square(b.zmax() - b.zmin()));
+  };
+  const double ratio = diagonal(pts) / diagonal(rotated);
+  const std::vector<Point> rot_out = smoothed(rotated, NLP::combine(NLP::number_of_neighbors(20u),
+                                                                    NLP::similarity_threshold(0.02 * ratio)));
+  std::vector<double> err;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+    err.push_back(std::sqrt(CGAL::squared_distance(rot_out[i], rotate(ref[i]))) / diag);
+  std::sort(err.begin(), err.end());
+  std::cout << "rotation: median " << err[err.size() / 2] << " p99 " << err[err.size() * 99 / 100] << std::endl;
+  NL_CHECK(err[err.size() / 2] < 1e-12);
+  NL_CHECK(err[err.size() * 99 / 100] < 1e-9);
+}
+
+static void schemes_and_cap()
+{
+  const std::vector<Point> pts = noisy_sphere(2000, 0.02, 4);
+  std::vector<Point> a = pts;
+  const NL::Statistics s2 = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(a,
+    NLP::combine(base, NLP::iteration_scheme(NL::Iteration_scheme::REUSE_FIRST_SEARCH).number_of_iterations(3u)));
+  NL_CHECK(s2.iterations_done == 3);
+  // Scheme 2 reuses the first similar sets: same sizes in every iteration, no descriptor time.
+  for(const auto& it : s2.iterations)
+  {
+    NL_CHECK(it.mean_similar_patches == s2.iterations[0].mean_similar_patches);
+    NL_CHECK(it.max_similar_patches == s2.iterations[0].max_similar_patches);
+  }
+  NL_CHECK(s2.iterations[1].times.descriptors == 0. && s2.iterations[2].times.search_index == 0.);
+
+  std::vector<Point> b = pts;
+  const NL::Statistics s1 = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(b,
+    NLP::combine(base, CGAL::parameters::number_of_iterations(2u)));
+  NL_CHECK(s1.iterations[1].mean_similar_patches != s1.iterations[0].mean_similar_patches);
+
+  // The first iteration is the same in both schemes.
+  std::vector<Point> c = pts, d = pts;
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(c, base);
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(d,
+    NLP::combine(base, NLP::iteration_scheme(NL::Iteration_scheme::REUSE_FIRST_SEARCH)));
+  NL_CHECK(max_distance(c, d) == 0.);
+
+  std::vector<Point> e = pts;
+  const NL::Statistics sc = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(e,
+    NLP::combine(base, NLP::maximum_similar_patches(std::size_t(10))));
+  NL_CHECK(sc.iterations[0].max_similar_patches <= 10 && sc.iterations[0].min_similar_patches >= 1);
+  NL_CHECK(s1.iterations[0].max_similar_patches > 10);
+
+  // A neighbourhood radius (input units) limits patches like jet smoothing does.
+  std::vector<Point> f = pts;
+  const NL::Statistics sr = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(f,
+    NLP::combine(base, CGAL::parameters::neighbor_radius(0.15)));
+  NL_CHECK(sr.iterations_done == 1 && sphere_error(f) < sphere_error(pts));
+}
+
+static void point_types_and_kernels()
+{
+  const std::vector<Point> pts = noisy_sphere(800, 0.02, 5);
+  const std::vector<Point> ref = smoothed(pts, base);
+
+  CGAL::Point_set_3<Point> ps;
+  for(const Point& p : pts)
+    ps.insert(p);
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(ps, base);
+  std::size_t i = 0;
+  double m = 0.;
+  for(auto idx : ps)
+    m = (std::max)(m, std::sqrt(CGAL::squared_distance(ps.point(idx), ref[i++])));
+  NL_CHECK(m == 0.);
+
+  std::vector<std::pair<Point, int> > pairs;
+  std::vector<std::tuple<int, Point, double> > tuples;
+  for(std::size_t j = 0; j < pts.size(); ++j)
+  {
+    pairs.emplace_back(pts[j], int(j));
+    tuples.emplace_back(int(j), pts[j], 0.5);
+  }
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(pairs,
+    NLP::combine(base, CGAL::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<Point, int> >())));
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(tuples,
+    NLP::combine(base, CGAL::parameters::point_map(CGAL::Nth_of_tuple_property_map<1, std::tuple<int, Point, double> >())));
+  bool same = true;
+  for(std::size_t j = 0; j < pts.size(); ++j)
+    same = same && pairs[j].first == ref[j] && pairs[j].second == int(j) &&
+           std::get<1>(tuples[j]) == ref[j] && std::get<2>(tuples[j]) == 0.5;
+  NL_CHECK(same);
+
+  typedef CGAL::Simple_cartesian<double>::Point_3 SC_point;
+  std::vector<SC_point> sc;
+  for(const Point& p : pts)
+    sc.emplace_back(p.x(), p.y(), p.z());
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(sc,
+    NLP::combine(base, CGAL::parameters::geom_traits(CGAL::Simple_cartesian<double>())));
+  double d = 0.;
+  for(std::size_t j = 0; j < pts.size(); ++j)
+    d = (std::max)(d, std::abs(sc[j].x() - ref[j].x()) + std::abs(sc[j].y() - ref[j].y()) + std::abs(sc[j].z() - ref[j].z()));
+  NL_CHECK(d == 0.);
+}
+
+static void callback_and_interruption()
+{
+  const std::vector<Point> pts = noisy_sphere(1500, 0.02, 6);
+  std::vector<double> seen;
+  std::vector<Point> a = pts;
+  const std::function<bool(double)> record = [&](double x) { seen.push_back(x); return true; };
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(a,
+    NLP::combine(base, CGAL::parameters::callback(record).number_of_iterations(2u)));
+  NL_CHECK(!seen.empty() && std::is_sorted(seen.begin(), seen.end()));
+  NL_CHECK(seen.front() >= 0. && seen.back() <= 1. && seen.back() > 0.9);
+
+  for(int parallel = 0; parallel < 2; ++parallel)
+  {
+    std::vector<Point> b = pts;
+    std::size_t calls = 0;
+    const std::function<bool(double)> stop = [&](double x) { ++calls; return x < 0.4; };
+    const auto np = NLP::combine(base, CGAL::parameters::callback(stop).number_of_iterations(2u));
+    const NL::Statistics st = parallel
+      ? CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(b, np)
+      : CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(b, np);
+    NL_CHECK(st.interrupted && st.iterations_done == 0);
+    NL_CHECK(max_distance(b, pts) == 0.);
+  }
+}
+
+static void bad_input()
+{
+  const std::vector<Point> pts = noisy_sphere(100, 0.02, 7);
+  auto run = [](std::vector<Point> v, auto np) { CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(v, np); };
+  std::vector<Point> empty;
+  NL_CHECK_THROWS(run(empty, base));
+  NL_CHECK_THROWS(run(std::vector<Point>(pts.begin(), pts.begin() + 20), base)); // n <= K
+  NL_CHECK_THROWS(run(pts, NLP::number_of_neighbors(2u)));
+  NL_CHECK_THROWS(run(pts, NLP::similarity_threshold(0.)));
+  NL_CHECK_THROWS(run(pts, NLP::similarity_threshold(-1.)));
+  NL_CHECK_THROWS(run(pts, NLP::similarity_threshold(std::nan(""))));
+  NL_CHECK_THROWS(run(pts, NLP::combine(base, CGAL::parameters::number_of_iterations(0u))));
+  NL_CHECK_THROWS(run(pts, NLP::combine(base, CGAL::parameters::neighbor_radius(-1.))));
+  std::vector<Point> nan_pts = pts, inf_pts = pts;
+  nan_pts[17] = Point(std::nan(""), 0., 0.);
+  inf_pts[3] = Point(0., std::numeric_limits<double>::infinity(), 0.);
+  NL_CHECK_THROWS(run(nan_pts, base));
+  NL_CHECK_THROWS(run(inf_pts, base));
+  NL_CHECK_THROWS(run(std::vector<Point>(50, Point(1., 2., 3.)), base));
+  // The user's points are untouched after an error.
+  std::vector<Point> kept = nan_pts;
+  try { CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(kept, base); } catch(const std::invalid_argument&) {}
+  NL_CHECK(kept[0] == nan_pts[0] && kept[99] == nan_pts[99]);
+
+  // Duplicates (here every point 4 times, and a few repeated 30 times) are fine and give finite output.
+  std::vector<Point> dup;
+  for(const Point& p : pts)
+    for(int c = 0; c < 4; ++c)
+      dup.push_back(p);
+  for(int c = 0; c < 30; ++c)
+    dup.push_back(pts[0]);
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(dup, base);
+  bool finite = true;
+  for(const Point& p : dup)
+    finite = finite && std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
+  NL_CHECK(finite);
+
+  // A flat cloud (all points in a plane) is a legal, degenerate input: output stays finite and flat.
+  std::vector<Point> flat;
+  for(int x = 0; x < 20; ++x)
+    for(int y = 0; y < 20; ++y)
+      flat.emplace_back(x, y, 0.);
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(flat, base);
+  double zmax = 0.;
+  for(const Point& p : flat)
+    zmax = (std::max)(zmax, std::abs(p.z()));
+  NL_CHECK(zmax < 1e-9);
+}
+
+int main()
+{
+  quality_and_statistics();
+  sequential_equals_parallel();
+  equivariance();
+  schemes_and_cap();
+  point_types_and_kernels();
+  callback_and_interruption();
+  bad_input();
+  return nonlocal_test_result();
+}
