@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The test command: bash scripts/run_tests.sh
+#
+# On a fresh Debian machine: installs the packages the tests need (only the missing ones), configures
+# and builds everything (library tests, examples, tools, benchmark programs) into build/, and runs
+# the whole CTest suite. Environment: NONLOCAL_BUILD_DIR (default build), JOBS (default 2).
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+BUILD=${NONLOCAL_BUILD_DIR:-$ROOT/build}
+JOBS=${JOBS:-2}
+
+PACKAGES=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev
+          python3 python3-numpy python3-matplotlib)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=()
+  [ "$(id -u)" -eq 0 ] || SUDO=(sudo)
+  echo "installing: ${missing[*]}"
+  "${SUDO[@]}" apt-get update
+  "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DNONLOCAL_BUILD_TESTS=ON \
+  -DNONLOCAL_BUILD_EXAMPLES=ON -DNONLOCAL_BUILD_TOOLS=ON -DNONLOCAL_BUILD_BENCHMARKS=ON
+cmake --build "$BUILD" -j "$JOBS"
+cd "$BUILD"
+ctest --output-on-failure --timeout 900
