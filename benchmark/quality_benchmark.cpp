@@ -59,7 +59,8 @@ const char* usage =
   "  --save-clouds MODEL:LEVEL  also write every result of that model and noise level, with its\n"
   "                      point-to-surface error, to OUT/clouds/ (for plot_results.py)\n"
   "  --check             re-read the table: finite numbers, noisy input worse than every method\n"
-  "  --quick             --n 3000 --models fandisk_large --noise 0.01 --check (the CI test)\n";
+  "  --quick             --n 3000 --models fandisk_large --noise 0.01 --check, methods_quick.txt\n"
+  "                      unless --methods is given (the CI test)\n";
 
 template <typename T>
 std::vector<T> parse_list(const std::string& s)
@@ -79,6 +80,7 @@ std::vector<T> parse_list(const std::string& s)
 Options parse(int argc, char** argv)
 {
   Options o;
+  bool methods_given = false, quick = false;
   for(int i = 0; i < argc; ++i)
     o.command_line += (i ? " " : "") + std::string(argv[i]);
   for(int i = 1; i < argc; ++i)
@@ -98,7 +100,7 @@ Options parse(int argc, char** argv)
     else if(a == "--models") o.models = split(value(), ',');
     else if(a == "--n") o.sizes = parse_list<std::size_t>(value());
     else if(a == "--noise") o.noise = parse_list<double>(value());
-    else if(a == "--methods") o.methods_file = value();
+    else if(a == "--methods") { o.methods_file = value(); methods_given = true; }
     else if(a == "--only") o.only = split(value(), ',');
     else if(a == "--out") o.out = value();
     else if(a == "--seed") o.seed = unsigned(std::stoul(value()));
@@ -118,10 +120,13 @@ Options parse(int argc, char** argv)
       o.models = {"fandisk_large"};
       o.noise = {0.01};
       o.check = true;
+      quick = true;
     }
     else
       throw std::invalid_argument("unknown option " + a + " (see --help)");
   }
+  if(quick && !methods_given)
+    o.methods_file = NONLOCAL_BENCHMARK_DIR "/methods_quick.txt";
   if(o.models.empty() || o.sizes.empty() || o.noise.empty())
     throw std::invalid_argument("empty model, size or noise list");
   for(double l : o.noise)

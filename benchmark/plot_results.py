@@ -1,0 +1,210 @@
+#!/usr/bin/python3
+"""Plots and target summary from the benchmark's CSV files (Debian python3-matplotlib, numpy).
+
+  plot_results.py RESULTS_DIR [--scaling SCALING_DIR] [--render MODEL:LEVEL]
+                  [--feature-rich fandisk_large]
+
+Reads RESULTS_DIR/results.csv (nonlocal_quality_benchmark) and writes into RESULTS_DIR:
+  error_vs_noise.png  CD, MSE10 and P2S mean against the noise level, one panel per model;
+  time_vs_n.png       wall seconds against N, from SCALING_DIR/results.csv (a run with --n a,b,c);
+  render_MODEL.png    noisy / best of ours / best peer (lowest CD), coloured by point-to-surface
+                      error, from RESULTS_DIR/clouds (a run with --save-clouds MODEL:LEVEL);
+  targets.md          the issue's targets checked against the table, with margins.
+"""
+import argparse
+import csv
+import math
+import os
+from collections import defaultdict
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+POSITION_PEERS = ("jet", "wlop", "pcl_mls")
+
+
+def read_rows(path):
+    rows = []
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            for k in ("n", "out_points"):
+                r[k] = int(r[k])
+            for k in ("noise", "cd_1e5", "mse10_1e3", "mse10_paper_1e3", "p2s_mean_1e3", "p2s_p95_1e3",
+                      "seconds", "seconds_per_iter", "peak_rss_mb"):
+                r[k] = float(r[k])
+            r["skipped"] = r["notes"].startswith("skipped")
+            rows.append(r)
+    return rows
+
+
+def method_order(rows):
+    seen = []
+    for r in rows:
+        if r["method"] not in seen:
+            seen.append(r["method"])
+    return seen
+
+
+def style(method, family, i):
+    cmap = plt.get_cmap("tab20")
+    if family == "noisy":
+        return dict(color="black", linestyle="--", marker="x")
+    return dict(color=cmap(i % 20), linestyle="-" if family == "nonlocal" else ":", marker="o" if family == "nonlocal" else "s")
+
+
+def plot_error_vs_noise(rows, out):
+    models = list(dict.fromkeys(r["model"] for r in rows))
+    methods = method_order(rows)
+    family = {r["method"]: r["family"] for r in rows}
+    metrics = [("cd_1e5", "CD (x1e-5)"), ("mse10_1e3", "MSE10 (x1e-3)"), ("p2s_mean_1e3", "P2S mean (x1e-3)")]
+    fig, axes = plt.subplots(len(metrics), len(models), figsize=(4.2 * len(models), 3.3 * len(metrics)), squeeze=False)
+    for j, model in enumerate(models):
+        for i, (key, label) in enumerate(metrics):
+            ax = axes[i][j]
+            for k, m in enumerate(methods):
+                pts = sorted((r["noise"] * 100, r[key]) for r in rows
+                             if r["model"] == model and r["method"] == m and not r["skipped"])
+                if pts:
+                    ax.plot(*zip(*pts), label=m, **style(m, family[m], k))
+            ax.set_xlabel("noise (% of bbox diagonal)")
+            ax.set_ylabel(label)
+            ax.set_yscale("log")
+            if i == 0:
+                ax.set_title(model)
+            ax.grid(True, which="both", alpha=0.3)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="center right", fontsize=8)
+    fig.tight_layout(rect=(0, 0, 0.86, 1))
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def plot_time_vs_n(rows, out):
+    methods = method_order(rows)
+    family = {r["method"]: r["family"] for r in rows}
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    for k, m in enumerate(methods):
+        if family[m] == "noisy":
+            continue
+        pts = sorted((r["n"], r["seconds"]) for r in rows if r["method"] == m and not r["skipped"])
+        if pts:
+            ax.plot(*zip(*pts), label=m, **style(m, family[m], k))
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("number of points N")
+    ax.set_ylabel("wall seconds (2 threads)")
+    ax.set_title("time vs N (%s, noise %g%%)" % (rows[0]["model"], rows[0]["noise"] * 100))
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def plot_render(rows, clouds, model, level, out):
+    sel = [r for r in rows if r["model"] == model and abs(r["noise"] - level) < 1e-12 and not r["skipped"]]
+    ours = min((r for r in sel if r["family"] == "nonlocal"), key=lambda r: r["cd_1e5"], default=None)
+    peer = min((r for r in sel if r["family"] not in ("nonlocal", "noisy")), key=lambda r: r["cd_1e5"], default=None)
+    picks = [r for r in [next((r for r in sel if r["family"] == "noisy"), None), ours, peer] if r]
+    data = [np.loadtxt(os.path.join(clouds, "%s_%s.xyz" % (model, r["method"]))) for r in picks]
+    vmax = np.percentile(data[0][:, 3], 99)
+    rng = np.random.default_rng(0)
+    fig = plt.figure(figsize=(5.2 * len(picks), 5.6))
+    for i, (r, d) in enumerate(zip(picks, data)):
+        if len(d) > 25000:
+            d = d[rng.choice(len(d), 25000, replace=False)]
+        ax = fig.add_subplot(1, len(picks), i + 1, projection="3d")
+        sc = ax.scatter(d[:, 0], d[:, 1], d[:, 2], c=d[:, 3], s=0.4, cmap="viridis", vmin=0, vmax=vmax, linewidths=0)
+        ax.view_init(elev=20, azim=-60)
+        ax.set_box_aspect(np.ptp(d[:, :3], axis=0))
+        ax.set_axis_off()
+        ax.set_title("%s\nCD %.2f  P2S mean %.2f (x1e-3)" % (r["method"], r["cd_1e5"], r["p2s_mean_1e3"]), fontsize=10)
+    cb = fig.colorbar(sc, ax=fig.axes, shrink=0.6, location="bottom")
+    cb.set_label("point-to-surface distance (unit bbox diagonal)")
+    fig.suptitle("%s, N = %d, noise %g%%" % (model, picks[0]["n"], level * 100))
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def pct(a, b):
+    """How much a is above (+) or below (-) b, in percent of b."""
+    return 100.0 * (a - b) / b
+
+
+def targets(rows, feature_rich, out):
+    groups = defaultdict(list)
+    for r in rows:
+        if not r["skipped"]:
+            groups[(r["model"], r["n"], r["noise"])].append(r)
+    ours = [m for m in method_order(rows) if any(r["method"] == m and r["family"] == "nonlocal" for r in rows)]
+    lines = ["# Targets of issue 3, checked against results.csv", "",
+             "Margins are ours relative to the best peer of the group, in percent (negative = ours lower = better).", ""]
+    lines += ["## 1. Beat every position-based peer (jet, WLOP, MLS) on CD and MSE10, every model, noise 1.0% and 1.5%", "",
+              "| ours | groups won (of checked) | worst CD margin | worst MSE10 margin |", "|---|---|---|---|"]
+    for m in ours:
+        won = checked = 0
+        worst_cd = worst_mse = -math.inf
+        for key, g in groups.items():
+            if key[2] < 0.0099:
+                continue
+            o = next((r for r in g if r["method"] == m), None)
+            peers = [r for r in g if r["family"] in POSITION_PEERS]
+            if not o or not peers:
+                continue
+            bcd = min(r["cd_1e5"] for r in peers)
+            bmse = min(r["mse10_1e3"] for r in peers)
+            checked += 1
+            won += o["cd_1e5"] < bcd and o["mse10_1e3"] < bmse
+            worst_cd = max(worst_cd, pct(o["cd_1e5"], bcd))
+            worst_mse = max(worst_mse, pct(o["mse10_1e3"], bmse))
+        lines.append("| %s | %d / %d | %+.1f%% | %+.1f%% |" % (m, won, checked, worst_cd, worst_mse))
+    lines += ["", "## 2. Match or beat bilateral (best bilateral row) on the feature-rich models (%s), CD and MSE10" %
+              ", ".join(feature_rich), "", "| ours | model | noise | CD margin | MSE10 margin |", "|---|---|---|---|---|"]
+    for m in ours:
+        for key, g in sorted(groups.items()):
+            if key[0] not in feature_rich:
+                continue
+            o = next((r for r in g if r["method"] == m), None)
+            bil = [r for r in g if r["family"] == "bilateral"]
+            if o and bil:
+                lines.append("| %s | %s | %g%% | %+.1f%% | %+.1f%% |" % (
+                    m, key[0], key[2] * 100, pct(o["cd_1e5"], min(r["cd_1e5"] for r in bil)),
+                    pct(o["mse10_1e3"], min(r["mse10_1e3"] for r in bil))))
+    lines += ["", "## 3. Runtime per iteration within 5x of jet_smooth_point_set at the same K", "",
+              "| ours | median ratio (s/iter ours / s jet) | max ratio |", "|---|---|---|"]
+    for m in ours:
+        ratios = []
+        for g in groups.values():
+            o = next((r for r in g if r["method"] == m), None)
+            j = [r for r in g if r["family"] == "jet"]
+            if o and j:
+                ratios.append(o["seconds_per_iter"] / min(r["seconds_per_iter"] for r in j))
+        if ratios:
+            lines.append("| %s | %.2f | %.2f |" % (m, float(np.median(ratios)), max(ratios)))
+    with open(out, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("results")
+    ap.add_argument("--scaling", default=None)
+    ap.add_argument("--render", default=None, help="MODEL:LEVEL saved with --save-clouds")
+    ap.add_argument("--feature-rich", default="fandisk_large")
+    a = ap.parse_args()
+    rows = read_rows(os.path.join(a.results, "results.csv"))
+    plot_error_vs_noise(rows, os.path.join(a.results, "error_vs_noise.png"))
+    targets(rows, a.feature_rich.split(","), os.path.join(a.results, "targets.md"))
+    if a.scaling:
+        plot_time_vs_n(read_rows(os.path.join(a.scaling, "results.csv")), os.path.join(a.results, "time_vs_n.png"))
+    if a.render:
+        model, level = a.render.rsplit(":", 1)
+        plot_render(rows, os.path.join(a.results, "clouds"), model, float(level),
+                    os.path.join(a.results, "render_%s.png" % model))
+    print("wrote plots and targets.md in", a.results)
+
+
+if __name__ == "__main__":
+    main()

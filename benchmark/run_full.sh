@@ -1,0 +1,38 @@
+#!/bin/sh
+# One command for the whole benchmark: quality table (4 models x 3 noise levels, 50k points),
+# time vs N, speed/memory of the core function, plots. Usage:
+#   benchmark/run_full.sh BUILD_DIR [OUT_DIR]      (default OUT_DIR: benchmark/results)
+# BUILD_DIR must have been configured with the benchmarks on and built:
+#   cmake --build BUILD_DIR --target nonlocal_quality_benchmark nonlocal_speed_benchmark
+# Stages can be skipped with SKIP_QUALITY=1, SKIP_SCALING=1, SKIP_SPEED=1.
+set -e
+BUILD=${1:?usage: run_full.sh BUILD_DIR [OUT_DIR]}
+HERE=$(cd "$(dirname "$0")" && pwd)
+OUT=${2:-$HERE/results}
+Q=$BUILD/benchmark/nonlocal_quality_benchmark
+S=$BUILD/benchmark/nonlocal_speed_benchmark
+mkdir -p "$OUT"
+
+if [ -z "$SKIP_QUALITY" ]; then
+  "$Q" --methods "$HERE/methods.txt" --n 50000 --noise 0.005,0.01,0.015 \
+       --models fandisk_large,armadillo,bunny00,ChineseDragon-10kv \
+       --save-clouds fandisk_large:0.01 --out "$OUT" | tee "$OUT/quality.log"
+fi
+if [ -z "$SKIP_SCALING" ]; then
+  "$Q" --methods "$HERE/methods_scaling.txt" --models fandisk_large --noise 0.01 \
+       --n "${SCALING_N:-10000,25000,50000,100000,200000,1000000}" --out "$OUT/scaling" | tee "$OUT/scaling.log"
+fi
+if [ -z "$SKIP_SPEED" ]; then
+  # Issue 2 targets: 50k points, K = 100, theta giving ~1000-2000 similar patches per point.
+  THETA=${SPEED_THETA:-0.005}
+  rm -f "$OUT/speed.csv"
+  for tag in parallel sequential; do
+    "$S" --n 50000 --K 100 --theta "$THETA" --tag $tag --csv "$OUT/speed.csv" | tee -a "$OUT/speed.log"
+  done
+  for n in ${SPEED_SCALING_N:-100000 300000 1000000}; do
+    "$S" --n "$n" --K 100 --theta "$THETA" --cap 1000 --tag parallel --csv "$OUT/speed.csv" | tee -a "$OUT/speed.log"
+  done
+fi
+SCALING_ARG=
+[ -f "$OUT/scaling/results.csv" ] && SCALING_ARG="--scaling $OUT/scaling"
+/usr/bin/python3 "$HERE/plot_results.py" "$OUT" $SCALING_ARG --render fandisk_large:0.01
