@@ -111,17 +111,23 @@ def plot_render(rows, clouds, model, level, out):
     data = [np.loadtxt(os.path.join(clouds, "%s_%s.xyz" % (model, r["method"]))) for r in picks]
     vmax = np.percentile(data[0][:, 3], 99)
     rng = np.random.default_rng(0)
-    fig = plt.figure(figsize=(5.2 * len(picks), 5.6))
+    fig = plt.figure(figsize=(5.5 * len(picks), 6.2))
     for i, (r, d) in enumerate(zip(picks, data)):
         if len(d) > 25000:
             d = d[rng.choice(len(d), 25000, replace=False)]
         ax = fig.add_subplot(1, len(picks), i + 1, projection="3d")
-        sc = ax.scatter(d[:, 0], d[:, 1], d[:, 2], c=d[:, 3], s=0.4, cmap="viridis", vmin=0, vmax=vmax, linewidths=0)
+        size = 3.0 if len(d) < 10000 else 0.8
+        sc = ax.scatter(d[:, 0], d[:, 1], d[:, 2], c=d[:, 3], s=size, cmap="viridis", vmin=0, vmax=vmax, linewidths=0)
         ax.view_init(elev=20, azim=-60)
-        ax.set_box_aspect(np.ptp(d[:, :3], axis=0))
+        try:
+            ax.set_box_aspect(np.ptp(d[:, :3], axis=0), zoom=1.5)
+        except TypeError:  # matplotlib < 3.6
+            ax.set_box_aspect(np.ptp(d[:, :3], axis=0))
         ax.set_axis_off()
         ax.set_title("%s\nCD %.2f  P2S mean %.2f (x1e-3)" % (r["method"], r["cd_1e5"], r["p2s_mean_1e3"]), fontsize=10)
-    cb = fig.colorbar(sc, ax=fig.axes, shrink=0.6, location="bottom")
+    fig.subplots_adjust(left=0, right=1, top=0.88, bottom=0.12, wspace=0)
+    cax = fig.add_axes([0.3, 0.07, 0.4, 0.025])
+    cb = fig.colorbar(sc, cax=cax, orientation="horizontal")
     cb.set_label("point-to-surface distance (unit bbox diagonal)")
     fig.suptitle("%s, N = %d, noise %g%%" % (model, picks[0]["n"], level * 100))
     fig.savefig(out, dpi=110)
