@@ -41,7 +41,13 @@ fi
 
 step "build ($BUILD)"
 mkdir -p "$BUILD"
-cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DNONLOCAL_BUILD_TOOLS=ON >"$BUILD/main_job_configure.log" 2>&1 ||
+# A new build directory gets only what the job needs; an existing one keeps its options.
+OPTIONS=(-DNONLOCAL_BUILD_TOOLS=ON)
+if [ ! -f "$BUILD/CMakeCache.txt" ]; then
+  OPTIONS+=(-DCMAKE_BUILD_TYPE=Release -DNONLOCAL_BUILD_TESTS=OFF -DNONLOCAL_BUILD_EXAMPLES=OFF
+            -DNONLOCAL_BUILD_BENCHMARKS=OFF -DNONLOCAL_BUILD_DEMO_PLUGIN=OFF)
+fi
+cmake -S "$ROOT" -B "$BUILD" "${OPTIONS[@]}" >"$BUILD/main_job_configure.log" 2>&1 ||
   { cat "$BUILD/main_job_configure.log"; echo "main_job: configuring failed" >&2; exit 1; }
 cmake --build "$BUILD" --target nonlocal_smooth make_default_input evaluate_smoothing -j "$JOBS"
 

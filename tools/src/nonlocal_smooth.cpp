@@ -13,6 +13,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <climits>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
@@ -179,11 +180,11 @@ void print_summary(std::ostream& os, const T::Options& o, const T::Smoothing_set
      << "  time (s)               read " << read_seconds << ", neighbors " << t.neighbors << ", descriptors "
      << t.descriptors << ", frames " << t.frames << ", search index " << t.search_index << ", update " << t.update
      << ", write " << write_seconds << ", total " << total_seconds << "\n";
-  os << std::defaultfloat << std::setprecision(4) << "  mean similar patches   ";
+  os << std::setprecision(1) << "  mean similar patches   ";
   for(std::size_t i = 0; i < st.iterations.size(); ++i)
     os << (i ? ", " : "") << st.iterations[i].mean_similar_patches << " (iteration " << i + 1 << ", min "
        << st.iterations[i].min_similar_patches << ", max " << st.iterations[i].max_similar_patches << ")";
-  os << "\n  mean displacement      " << st.mean_displacement << " (input units; "
+  os << std::defaultfloat << std::setprecision(4) << "\n  mean displacement      " << st.mean_displacement << " (input units; "
      << 100. * st.mean_displacement / st.bounding_box_diagonal << "% of the bounding-box diagonal "
      << st.bounding_box_diagonal << ")\n";
   os << std::flush;
@@ -275,10 +276,17 @@ int run(const std::vector<std::string>& args)
     binary = false;
   else if(o.ply_encoding == T::Ply_encoding::FOLLOW_INPUT && info.format == T::File_format::PLY)
     binary = info.ply_binary;
+  // Through a symbolic link, replace the file it points to, not the link.
+  std::string write_path = o.output;
+  if(char* resolved = ::realpath(o.output.c_str(), nullptr))
+  {
+    write_path = resolved;
+    std::free(resolved);
+  }
   progress.begin("writing");
   try
   {
-    T::write_point_set_file_atomically(o.output, points, out_format, binary, info.ply_comments,
+    T::write_point_set_file_atomically(write_path, points, out_format, binary, info.ply_comments,
                                        [] { return T::interrupt_requested(); });
   }
   catch(const T::Write_cancelled&)

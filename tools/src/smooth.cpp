@@ -3,7 +3,7 @@
 
 #include "smooth.h"
 
-#include <CGAL/nonlocal_position_smooth_point_set.h>
+// Kept free of the algorithm's header, which is slow to compile.
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
@@ -12,18 +12,6 @@
 #include <memory>
 
 namespace nonlocal_smooth_tool {
-
-Smoothing_settings::Variant paper_variant()
-{
-  return {CGAL::Nonlocal_smoothing::Descriptor::RPCA_SINGULAR_VALUES,
-          CGAL::Nonlocal_smoothing::Frame_orientation::OCTANT_FLIPS,
-          CGAL::Nonlocal_smoothing::Update_rule::CANONICAL_MEAN};
-}
-
-std::size_t default_number_of_neighbors(std::size_t n)
-{
-  return CGAL::Point_set_processing_3::internal::Nonlocal_smoothing::default_number_of_neighbors(n);
-}
 
 CGAL::Nonlocal_smoothing::Statistics smooth(Point_set& points, const Smoothing_settings& settings,
                                             const std::function<bool(double)>& callback)

@@ -5,6 +5,18 @@
 
 namespace nonlocal_smooth_tool {
 
+Smoothing_settings::Variant paper_variant()
+{
+  return {CGAL::Nonlocal_smoothing::Descriptor::RPCA_SINGULAR_VALUES,
+          CGAL::Nonlocal_smoothing::Frame_orientation::OCTANT_FLIPS,
+          CGAL::Nonlocal_smoothing::Update_rule::CANONICAL_MEAN};
+}
+
+std::size_t default_number_of_neighbors(std::size_t n)
+{
+  return CGAL::Point_set_processing_3::internal::Nonlocal_smoothing::default_number_of_neighbors(n);
+}
+
 CGAL::Nonlocal_smoothing::Statistics smooth_sequential(Point_set& points, const Smoothing_settings& settings,
                                                        const std::function<bool(double)>& callback)
 {

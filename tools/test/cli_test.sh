@@ -225,6 +225,11 @@ in_place)
   run "${SMALL[@]}" --in-place work.xyz work.xyz; expect_rc 0
   coordinates_changed in.xyz work.xyz || fail "--in-place with OUTPUT = INPUT did not smooth"
   expect_failure 2 "OUTPUT must be omitted or be INPUT" "${SMALL[@]}" --in-place work.xyz in.xyz
+  # Through a symbolic link the file pointed to is replaced, the link stays a link.
+  cp in.xyz target.xyz; ln -s target.xyz alias.xyz
+  run "${SMALL[@]}" --in-place alias.xyz; expect_rc 0
+  [ -L alias.xyz ] || fail "--in-place replaced the symbolic link"
+  coordinates_changed in.xyz target.xyz || fail "--in-place through a link did not smooth the target"
   # Data the tool cannot keep (faces) must not vanish from the user's file.
   { printf 'OFF\n300 1 0\n'; make_points xyz; echo "3 0 1 2"; } > mesh.off
   sum=$(cksum < mesh.off)
