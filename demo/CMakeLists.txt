@@ -30,6 +30,32 @@ if(NOT EXISTS ${NONLOCAL_POLYHEDRON_DEMO_SOURCE_DIR}/CMakeLists.txt)
   endif()
 endif()
 
+# CGAL 5.5's IO::write_XYZ(os, Point_set_3) reads the normal map even when the point set has
+# none (its Point_set_processing_3_np_helper::has_normal_map() is always true) and crashes, so
+# the demo's File > Save As .xyz crashes on any point set without normals, e.g. one read from
+# a 3-column .xyz. Patch the demo's writer to write positions only in that case.
+set(_ps_item_cpp ${NONLOCAL_POLYHEDRON_DEMO_SOURCE_DIR}/Scene_points_with_normal_item.cpp)
+file(READ ${_ps_item_cpp} _ps_item_source)
+set(_xyz_write_line "  return CGAL::IO::write_XYZ(stream, *(d->m_points));")
+string(FIND "${_ps_item_source}" "CGAL_nonlocal_smoothing patch" _already_patched)
+string(FIND "${_ps_item_source}" "${_xyz_write_line}" _xyz_write_at)
+if(_already_patched EQUAL -1 AND NOT _xyz_write_at EQUAL -1)
+  string(REPLACE "${_xyz_write_line}"
+"  // CGAL_nonlocal_smoothing patch: CGAL 5.5's write_XYZ(Point_set_3) crashes without normals.
+  if(!d->m_points->has_normal_map())
+  {
+    for(Point_set::const_iterator it = d->m_points->begin(); it != d->m_points->end(); ++it)
+      stream << d->m_points->point(*it) << \"\\n\";
+    return bool(stream);
+  }
+${_xyz_write_line}" _ps_item_source "${_ps_item_source}")
+  file(WRITE ${_ps_item_cpp} "${_ps_item_source}")
+  message(STATUS "Patched the demo's XYZ writer (${_ps_item_cpp})")
+elseif(_already_patched EQUAL -1)
+  message(WARNING "Could not patch the demo's XYZ writer: saving a point set without normals "
+    "as .xyz may crash the demo")
+endif()
+
 find_package(CGAL REQUIRED COMPONENTS Qt5)
 find_package(Qt5 REQUIRED COMPONENTS OpenGL Script Widgets)
 if(NOT CGAL_Qt5_FOUND)

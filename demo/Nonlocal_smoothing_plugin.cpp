@@ -22,6 +22,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -155,7 +156,7 @@ public Q_SLOTS:
                             int number_of_iterations, int scheme);
 
   // For scripts too: the demo has no scriptable "save"; writes the selected
-  // point set item as XYZ (with normals if it has some).
+  // point set item as XYZ (with normals if it has some), as File > Save As does.
   bool save_selected_item_as_xyz(QString filename);
 
 private:
@@ -293,23 +294,11 @@ bool Polyhedron_demo_nonlocal_smoothing_plugin::save_selected_item_as_xyz(QStrin
     std::cerr << "nonlocal_smoothing_plugin: the selected item is not a point set" << std::endl;
     return false;
   }
-  // Written here rather than with item->write_xyz_point_set(): CGAL 5.5's
-  // IO::write_XYZ() of a Point_set_3 without normals crashes.
-  const Point_set* points = item->point_set();
+  // The same writer as File > Save As .xyz (demo/CMakeLists.txt patches it so that it
+  // does not crash on point sets without normals), with the same precision.
   std::ofstream out(filename.toStdString());
-  out.precision(17);
-  for(Point_set::const_iterator it = points->begin(); out && it != points->end(); ++it)
-  {
-    const Point_set::Point& p = points->point(*it);
-    out << p.x() << ' ' << p.y() << ' ' << p.z();
-    if(points->has_normal_map())
-    {
-      const Point_set::Vector& n = points->normal(*it);
-      out << ' ' << n.x() << ' ' << n.y() << ' ' << n.z();
-    }
-    out << '\n';
-  }
-  if(!out || !out.flush())
+  out.precision(std::numeric_limits<double>::digits10 + 2);
+  if(!out || !item->write_xyz_point_set(out))
   {
     std::cerr << "nonlocal_smoothing_plugin: cannot write " << filename.toStdString() << std::endl;
     return false;

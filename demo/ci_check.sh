@@ -165,3 +165,5 @@ if [[ -n "${NONLOCAL_DEMO_SCREENSHOTS:-}" ]]; then
   cp dialog.png result.png $(ls menu.png dialog_only.png before_after.png 2> /dev/null) "$NONLOCAL_DEMO_SCREENSHOTS"/
 fi
 step "demo plugin check passed (screenshots in $work)"
+# Two checks: the scripted run and the dialog run (any failure exited above).
+echo "demo: 2 passed, 0 failed"
