@@ -1,7 +1,7 @@
 // Research driver for issue 4: runs the height-ring / normal-height pipeline built from the
 // internal headers (with the ablation switches), or the package's public function, on an xyz file.
 // Usage: nl_driver IN.xyz OUT.xyz [--K 50] [--iters 1] [--peers similar|nearest|window|all]
-//        [--window-factor 5] [--bandwidth 1] [--shrinkage 4] [--damping 1] [--public]
+//        [--window-factor 5] [--bandwidth 1] [--shrinkage 4] [--damping 1] [--public] [--public-nh]
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/nonlocal_position_smooth_point_set.h>
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normal_height_update.h>
@@ -21,7 +21,7 @@ int main(int argc, char** argv)
   unsigned K = 50, iters = 1, wf = 5;
   double bandwidth = 1., shrinkage = 4., damping = 1.;
   NL::Normal_height_peers peers = NL::Normal_height_peers::SIMILAR;
-  bool use_public = false;
+  bool use_public = false, public_nh = false;
   for(int a = 3; a < argc; ++a)
   {
     std::string s = argv[a];
@@ -33,6 +33,7 @@ int main(int argc, char** argv)
     else if(s == "--shrinkage") shrinkage = std::stod(next());
     else if(s == "--damping") damping = std::stod(next());
     else if(s == "--public") use_public = true;
+    else if(s == "--public-nh") { use_public = true; public_nh = true; }
     else if(s == "--peers")
     {
       std::string p = next();
@@ -53,7 +54,11 @@ int main(int argc, char** argv)
     std::vector<Point> pts;
     for(auto& p : P) pts.emplace_back(p.x(), p.y(), p.z());
     namespace NLP = CGAL::Nonlocal_smoothing::parameters;
-    CGAL::nonlocal_position_smooth_point_set<Tag>(pts, NLP::number_of_neighbors(K).number_of_iterations(iters));
+    if(public_nh)
+      CGAL::nonlocal_position_smooth_point_set<Tag>(pts, NLP::update_rule(CGAL::Nonlocal_smoothing::Update_rule::NORMAL_HEIGHT,
+                                                    NLP::number_of_neighbors(K).number_of_iterations(iters)));
+    else
+      CGAL::nonlocal_position_smooth_point_set<Tag>(pts, NLP::number_of_neighbors(K).number_of_iterations(iters));
     for(std::size_t i = 0; i < P.size(); ++i) P[i] = Eigen::Vector3d(pts[i].x(), pts[i].y(), pts[i].z());
   }
   else

@@ -14,6 +14,7 @@
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/rpca_descriptors.h>
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/similar_patch_search.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normal_height_pipeline.h>
 
 #include <CGAL/Point_set_processing_3/internal/Callback_wrapper.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -227,6 +228,9 @@ nonlocal_position_smooth_point_set(PointRange& points,
   const std::function<bool(double)>& callback = choose_parameter(get_parameter(np, internal_np::callback),
                                                                  std::function<bool(double)>());
 
+  const Nonlocal_smoothing::Update_rule update_rule =
+    choose_parameter(get_parameter(np, NLnp::update_rule), Nonlocal_smoothing::Update_rule::CANONICAL_MEAN);
+
   const std::string who = "nonlocal_position_smooth_point_set: ";
   if(n == 0)
     throw std::invalid_argument(who + "empty point range");
@@ -281,6 +285,16 @@ nonlocal_position_smooth_point_set(PointRange& points,
   {
     Nonlocal_smoothing::Iteration_statistics is;
     NL::Stopwatch watch;
+    // Issue 4: oriented frames + height rings + normal-height update (normal_height_pipeline.h).
+    if(update_rule == Nonlocal_smoothing::Update_rule::NORMAL_HEIGHT)
+    {
+      if(!NL::normal_height_iteration<ConcurrencyTag>(positions, k, radius / frame.diagonal(), advance,
+                                                       updated, similar_count, is.times))
+        stop = true;
+      if(stop) break;
+    }
+    else
+    {
     const NL::Patches patches = NL::compute_patches<ConcurrencyTag>(positions, k, radius / frame.diagonal());
     is.times.neighbors = watch.lap();
 
@@ -314,6 +328,7 @@ nonlocal_position_smooth_point_set(PointRange& points,
     });
     is.times.update = watch.lap();
     if(stop) break;
+    }
 
     double sum_count = 0., sum_move = 0., max_move = 0.;
     is.min_similar_patches = similar_count[0];

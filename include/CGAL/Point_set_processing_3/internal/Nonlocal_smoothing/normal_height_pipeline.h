@@ -1,0 +1,122 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_HEIGHT_PIPELINE_H
+#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_HEIGHT_PIPELINE_H
+
+#include <CGAL/Nonlocal_smoothing/statistics.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/height_ring_descriptor.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normal_height_update.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normal_noise_estimation.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/oriented_frames.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+
+#include <CGAL/for_each.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+/// \cond SKIP_IN_MANUAL
+namespace CGAL {
+namespace Point_set_processing_3 {
+namespace internal {
+namespace Nonlocal_smoothing {
+
+// Number of window points per patch point: the non-local mean draws its peers from the 5K nearest
+// points minus the own K (research/NOTES.md: 2K-5K windows measured; 5K minus the own patch is the
+// best at 1.5% noise and close to the best at 1%).
+constexpr unsigned int normal_height_window_factor = 5;
+
+// One iteration of the MST-oriented, height-ring, normal-height filter (Frame_orientation::
+// MST_PROPAGATION, Descriptor::HEIGHT_RINGS, Update_rule::NORMAL_HEIGHT) on normalised positions.
+// No threshold to choose: the noise level is estimated on the current positions (so later
+// iterations, seeing less noise, move less) and every scale follows it.
+// `advance()` is called 3 times per point (frames and fits, descriptors, update) and stops the
+// iteration when it returns false; the function then returns false and `updated` is unspecified.
+// `peer_count[i]` receives the Kish effective number of peers of i, rounded.
+template <typename ConcurrencyTag, typename Advance>
+bool normal_height_iteration(const std::vector<Eigen::Vector3d>& positions, unsigned int k, double radius,
+                             Advance& advance, std::vector<Eigen::Vector3d>& updated,
+                             std::vector<std::size_t>& peer_count,
+                             CGAL::Nonlocal_smoothing::Stage_times& times,
+                             const Normal_height_parameters& user = Normal_height_parameters())
+{
+  typedef std::chrono::steady_clock Clock;
+  auto lap = [](Clock::time_point& t) {
+    const Clock::time_point now = Clock::now();
+    const double s = std::chrono::duration<double>(now - t).count();
+    t = now;
+    return s;
+  };
+  Clock::time_point t = Clock::now();
+  const std::size_t n = positions.size();
+  std::vector<Index> ids(n);
+  for(std::size_t i = 0; i < n; ++i)
+    ids[i] = Index(i);
+
+  const Patches patches = compute_patches<ConcurrencyTag>(positions, k, radius);
+  const Patches window = compute_patches<ConcurrencyTag>(positions,
+                                                         (unsigned int)(std::min<std::size_t>(n, std::size_t(normal_height_window_factor) * k)),
+                                                         0.);
+  times.neighbors = lap(t);
+
+  std::vector<Oriented_frame> frames = compute_pca_frames<ConcurrencyTag>(positions, patches);
+  mst_orient_frames(positions, patches, frames);
+  const std::vector<Height_fit> fits = compute_height_fits<ConcurrencyTag>(positions, patches, frames);
+  bool go = true;
+  for(std::size_t i = 0; i < n && go; ++i)
+    go = advance();
+  times.frames = lap(t);
+  if(!go)
+    return false;
+
+  const double sigma = estimate_normal_noise(fits);
+  const double r0 = median_radius(fits);
+  std::vector<Height_ring_descriptor> counts;
+  std::vector<Height_ring_descriptor> descriptors =
+    compute_height_ring_descriptors<ConcurrencyTag>(positions, patches, frames, r0 > 0. ? r0 : 1., counts);
+  normalize_descriptors(descriptors, counts, sigma);
+  for(std::size_t i = 0; i < n && go; ++i)
+    go = advance();
+  times.descriptors = lap(t);
+  if(!go)
+    return false;
+
+  Normal_height_parameters param = user;
+  param.residual_spread = residual_spread(fits);
+  double sum = 0.;
+  for(const Height_fit& f : fits)
+    sum += f.centre_height - f.fitted_height;
+  param.global_mean_residual = sum / double(n);
+
+  updated.resize(n);
+  peer_count.resize(n);
+  std::atomic<bool> stopped(false);
+  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
+  {
+    if(!advance())
+    {
+      stopped = true;
+      return false;
+    }
+    static thread_local std::vector<Index> scratch;
+    const Normal_height_result r = normal_height_update(i, positions, window.begin(i), window.end(i),
+                                                        patches.begin(i), patches.end(i), frames, fits,
+                                                        descriptors, param, scratch);
+    updated[i] = r.position;
+    peer_count[i] = std::size_t(std::lround(r.effective_peers));
+    return true;
+  });
+  times.update = lap(t);
+  return !stopped;
+}
+
+} // namespace Nonlocal_smoothing
+} // namespace internal
+} // namespace Point_set_processing_3
+} // namespace CGAL
+/// \endcond
+
+#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_HEIGHT_PIPELINE_H
