@@ -26,6 +26,13 @@
 #include <sstream>
 #include <string>
 
+// run_with_qprogressdialog.h runs the functor in a worker thread, keeping the GUI (progress
+// bar, Cancel button) alive, only if CGAL_HAS_STD_THREADS is defined; CGAL 5.x no longer
+// defines it, so the demo's own plugins run in the GUI thread and cannot be cancelled.
+#include <thread>
+#ifndef CGAL_HAS_STD_THREADS
+#  define CGAL_HAS_STD_THREADS
+#endif
 #include "run_with_qprogressdialog.h"
 
 #include "ui_Nonlocal_smoothing_plugin.h"
@@ -36,8 +43,9 @@ namespace NLP = CGAL::Nonlocal_smoothing::parameters;
 struct Nonlocal_smoothing_settings
 {
   int number_of_neighbors = 50;
-  double similarity_threshold = 0.02;
+  double similarity_threshold = 0.025;
   int number_of_iterations = 1;
+  int maximum_similar_patches = 0; // 0: no cap
   NLS::Iteration_scheme scheme = NLS::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES;
 };
 
@@ -67,7 +75,8 @@ struct Nonlocal_smoothing_functor
                        .callback(*(this->callback())),
                      NLP::number_of_neighbors(std::size_t(settings.number_of_neighbors)),
                      NLP::similarity_threshold(settings.similarity_threshold),
-                     NLP::iteration_scheme(settings.scheme)));
+                     NLP::iteration_scheme(settings.scheme),
+                     NLP::maximum_similar_patches(std::size_t(settings.maximum_similar_patches))));
     }
     catch(const std::exception& e)
     {
@@ -102,6 +111,7 @@ public:
     s.number_of_neighbors = m_neighbors->value();
     s.similarity_threshold = m_theta->value();
     s.number_of_iterations = m_iterations->value();
+    s.maximum_similar_patches = m_cap->value();
     s.scheme = (m_scheme->currentIndex() == 1) ? NLS::Iteration_scheme::REUSE_FIRST_SEARCH
                                                : NLS::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES;
     return s;
@@ -185,7 +195,8 @@ bool Polyhedron_demo_nonlocal_smoothing_plugin::smooth(Scene_points_with_normal_
             << " points) with K = " << settings.number_of_neighbors
             << ", theta = " << settings.similarity_threshold
             << ", " << settings.number_of_iterations << " iteration(s), scheme "
-            << int(settings.scheme) << "... " << std::endl;
+            << int(settings.scheme) << ", at most "
+            << settings.maximum_similar_patches << " similar patches (0: no cap)... " << std::endl;
 
   // The demo has no undo stack: the in-place plugins (jet, bilateral) can only be
   // undone by File > Reload Item. A hidden clone is a cheaper and safer way back.
