@@ -67,12 +67,16 @@ T::Smoothing_settings settings_from(const T::Options& o)
   s.sequential = o.sequential;
   s.threads = o.threads;
 
-  const bool overrides = o.descriptor || o.frame || o.update;
+  const bool overrides = o.descriptor || o.frame || o.update || o.descriptor_frame;
   if(o.variant == std::string("default") && overrides)
-    throw T::Usage_error("--descriptor, --frame and --update modify --variant paper, not --variant default");
-  if(o.variant == std::string("paper") || overrides)
+    throw T::Usage_error("--descriptor, --frame, --update and --descriptor-frame modify --variant paper or "
+                         "improved, not --variant default");
+  if((o.variant && *o.variant != "default") || overrides)
   {
-    T::Smoothing_settings::Variant v = T::paper_variant();
+    T::Smoothing_settings::Variant v = o.variant == std::string("improved") ? T::improved_variant() : T::paper_variant();
+    if(o.descriptor_frame)
+      v.descriptor_frame = *o.descriptor_frame == "principal-axes" ? NL::Descriptor_frame::PRINCIPAL_AXES
+                                                                   : NL::Descriptor_frame::INPUT_AXES;
     if(o.descriptor)
       v.descriptor = *o.descriptor == "rpca" ? NL::Descriptor::RPCA_SINGULAR_VALUES : NL::Descriptor::HEIGHT_RINGS;
     if(o.frame)
@@ -88,12 +92,18 @@ std::string variant_name(const T::Smoothing_settings& s)
 {
   if(!s.variant)
     return "library default";
-  const T::Smoothing_settings::Variant p = T::paper_variant();
-  if(s.variant->descriptor == p.descriptor && s.variant->frame == p.frame && s.variant->update == p.update)
+  auto same = [&](const T::Smoothing_settings::Variant& v) {
+    return s.variant->descriptor == v.descriptor && s.variant->frame == v.frame && s.variant->update == v.update &&
+           s.variant->descriptor_frame == v.descriptor_frame;
+  };
+  if(same(T::paper_variant()))
     return "paper";
+  if(same(T::improved_variant()))
+    return "improved";
   return std::string(s.variant->descriptor == NL::Descriptor::RPCA_SINGULAR_VALUES ? "rpca" : "height-rings") + " / " +
          (s.variant->frame == NL::Frame_orientation::OCTANT_FLIPS ? "octant-flips" : "mst") + " / " +
-         (s.variant->update == NL::Update_rule::CANONICAL_MEAN ? "canonical-mean" : "normal-height");
+         (s.variant->update == NL::Update_rule::CANONICAL_MEAN ? "canonical-mean" : "normal-height") + " / " +
+         (s.variant->descriptor_frame == NL::Descriptor_frame::PRINCIPAL_AXES ? "principal-axes" : "input-axes");
 }
 
 std::string directory_of(const std::string& path)

@@ -96,13 +96,15 @@ Algorithm (unset values take the library's defaults, printed in the summary):
       --scheme 1|2         1: search similar patches again at each iteration;
                            2: reuse the first iteration's similar patches
       --max-similar M      cap on similar patches per point (0 = no cap)
-      --variant paper|default
+      --variant paper|improved|default
                            paper: the paper's descriptor, frames and update rule;
-                           default: the library's defaults
+                           improved: height-ring descriptors, MST-oriented frames and
+                           normal-height update; default: the library's defaults
       --descriptor rpca|height-rings
       --frame octant-flips|mst
       --update canonical-mean|normal-height
-                           override one part of the variant
+      --descriptor-frame principal-axes|input-axes
+                           override one part of --variant paper or improved
 Execution:
       --threads N          use at most N threads (>= 1)
       --sequential         run the sequential code path
@@ -141,10 +143,12 @@ Options parse_options(const std::vector<std::string>& args)
     {"--scheme",    [&](auto& n, auto& v) { o.scheme = static_cast<int>(parse_unsigned(n, v, 1, 2)); }},
     {"--max-similar",[&](auto& n, auto& v) {
        o.max_similar = parse_unsigned(n, v, 0, std::numeric_limits<std::size_t>::max()); }},
-    {"--variant",   [&](auto& n, auto& v) { o.variant = parse_choice(n, v, {"paper", "default"}); }},
+    {"--variant",   [&](auto& n, auto& v) { o.variant = parse_choice(n, v, {"paper", "improved", "default"}); }},
     {"--descriptor",[&](auto& n, auto& v) { o.descriptor = parse_choice(n, v, {"rpca", "height-rings"}); }},
     {"--frame",     [&](auto& n, auto& v) { o.frame = parse_choice(n, v, {"octant-flips", "mst"}); }},
     {"--update",    [&](auto& n, auto& v) { o.update = parse_choice(n, v, {"canonical-mean", "normal-height"}); }},
+    {"--descriptor-frame", [&](auto& n, auto& v) {
+       o.descriptor_frame = parse_choice(n, v, {"principal-axes", "input-axes"}); }},
     {"--threads",   [&](auto& n, auto& v) { o.threads = static_cast<unsigned int>(parse_unsigned(n, v, 1, 4096)); }},
   };
   const std::map<std::string, std::function<void()>> flags = {

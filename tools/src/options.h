@@ -33,11 +33,13 @@ struct Options
   std::optional<int> scheme;                  // 1 or 2
   std::optional<std::size_t> max_similar;     // 0 = no cap
 
-  // "default" = whatever the library defaults to; "paper" = the paper's choices.
+  // "default" = whatever the library defaults to; "paper" = the paper's choices; "improved" = the
+  // sign-aware pipeline (oriented frames, height rings, normal-height update).
   std::optional<std::string> variant;        // empty = not given
   std::optional<std::string> descriptor;      // rpca | height-rings
   std::optional<std::string> frame;           // octant-flips | mst
   std::optional<std::string> update;          // canonical-mean | normal-height
+  std::optional<std::string> descriptor_frame; // principal-axes | input-axes
 
   bool sequential = false;
   std::optional<unsigned int> threads;

@@ -31,6 +31,7 @@ struct Smoothing_settings
     CGAL::Nonlocal_smoothing::Descriptor descriptor;
     CGAL::Nonlocal_smoothing::Frame_orientation frame;
     CGAL::Nonlocal_smoothing::Update_rule update;
+    CGAL::Nonlocal_smoothing::Descriptor_frame descriptor_frame;
   };
   std::optional<Variant> variant;
 
@@ -40,6 +41,8 @@ struct Smoothing_settings
 
 // The paper's descriptor, frame orientation and update rule.
 Smoothing_settings::Variant paper_variant();
+// The sign-aware alternative: height rings, MST-oriented frames, normal-height update.
+Smoothing_settings::Variant improved_variant();
 
 // The value of K the library uses for `n` points when none is given.
 std::size_t default_number_of_neighbors(std::size_t n);

@@ -32,7 +32,7 @@ CGAL::Nonlocal_smoothing::Statistics smooth_with(Point_set& points, const Smooth
     return CGAL::nonlocal_position_smooth_point_set<ConcurrencyTag>(points, common);
   return CGAL::nonlocal_position_smooth_point_set<ConcurrencyTag>(
     points, NLP::combine(common, NLP::descriptor(s.variant->descriptor), NLP::frame_orientation(s.variant->frame),
-                         NLP::update_rule(s.variant->update)));
+                         NLP::update_rule(s.variant->update), NLP::descriptor_frame(s.variant->descriptor_frame)));
 }
 
 } // namespace nonlocal_smooth_tool

@@ -9,7 +9,16 @@ Smoothing_settings::Variant paper_variant()
 {
   return {CGAL::Nonlocal_smoothing::Descriptor::RPCA_SINGULAR_VALUES,
           CGAL::Nonlocal_smoothing::Frame_orientation::OCTANT_FLIPS,
-          CGAL::Nonlocal_smoothing::Update_rule::CANONICAL_MEAN};
+          CGAL::Nonlocal_smoothing::Update_rule::CANONICAL_MEAN,
+          CGAL::Nonlocal_smoothing::Descriptor_frame::INPUT_AXES};
+}
+
+Smoothing_settings::Variant improved_variant()
+{
+  return {CGAL::Nonlocal_smoothing::Descriptor::HEIGHT_RINGS,
+          CGAL::Nonlocal_smoothing::Frame_orientation::MST_PROPAGATION,
+          CGAL::Nonlocal_smoothing::Update_rule::NORMAL_HEIGHT,
+          CGAL::Nonlocal_smoothing::Descriptor_frame::PRINCIPAL_AXES};
 }
 
 std::size_t default_number_of_neighbors(std::size_t n)

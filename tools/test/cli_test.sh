@@ -190,7 +190,7 @@ bad_options)
   expect_failure 2 "--scheme" in.xyz out.xyz --scheme 3
   expect_failure 2 "--threads" in.xyz out.xyz --threads 0
   expect_failure 2 "exclude" in.xyz out.xyz --threads 2 --sequential
-  expect_failure 2 "one of paper|default" in.xyz out.xyz --variant fancy
+  expect_failure 2 "one of paper|improved|default" in.xyz out.xyz --variant fancy
   expect_failure 2 "missing value" in.xyz out.xyz --max-similar
   expect_failure 2 "not --variant default" in.xyz out.xyz --variant default --frame mst
   expect_failure 2 "too many arguments" in.xyz out.xyz extra.xyz
@@ -264,6 +264,11 @@ summary)
 variants)
   run "${SMALL[@]}" --variant paper in.xyz paper.xyz; expect_rc 0
   echo "$OUT" | grep -q "variant = paper" || fail "variant not reported: $OUT"
+  run "${SMALL[@]}" --variant improved in.xyz improved.xyz; expect_rc 0
+  echo "$OUT" | grep -q "variant = improved" || fail "improved variant not reported: $OUT"
+  coordinates_changed in.xyz improved.xyz || fail "improved variant moved nothing"
+  run "${SMALL[@]}" --variant paper --descriptor-frame principal-axes in.xyz mixed.xyz; expect_rc 0
+  echo "$OUT" | grep -q "variant = rpca / octant-flips / canonical-mean / principal-axes" || fail "override not reported: $OUT"
   run "${SMALL[@]}" in.xyz default.xyz; expect_rc 0
   echo "$OUT" | grep -q "variant = library default" || fail "default variant not reported"
   run "${SMALL[@]}" --max-similar 5 --radius 0.5 in.xyz capped.xyz; expect_rc 0

@@ -408,7 +408,9 @@ void test_options()
   CHECK(contains(usage_error({"a.ply", "b.ply", "--radius", "-1"}), "--radius: expected a number >= 0"));
   CHECK(contains(usage_error({"a.ply", "b.ply", "--iterations", "0"}), "--iterations: expected an integer in [1, 100]"));
   CHECK(contains(usage_error({"a.ply", "b.ply", "--scheme", "3"}), "--scheme"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--variant", "best"}), "one of paper|default"));
+  CHECK(contains(usage_error({"a.ply", "b.ply", "--variant", "best"}), "one of paper|improved|default"));
+  CHECK(contains(usage_error({"a.ply", "b.ply", "--descriptor-frame", "z"}), "one of principal-axes|input-axes"));
+  CHECK(T::parse_options({"a.ply", "b.ply", "--descriptor-frame=input-axes"}).descriptor_frame == std::string("input-axes"));
   CHECK(contains(usage_error({"a.ply", "b.ply", "--threads", "0"}), "--threads"));
   CHECK(contains(usage_error({"a.ply", "b.ply", "--threads", "2", "--sequential"}), "exclude"));
   CHECK(contains(usage_error({"a.ply", "b.ply", "--binary", "--ascii"}), "exclude"));
