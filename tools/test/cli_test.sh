@@ -141,7 +141,7 @@ text_formats)
   same_columns extra.xyz extra_out.xyz 4 8 || fail "extra XYZ columns lost"
   run "${SMALL[@]}" in.off out.off; expect_rc 0
   head -2 out.off | tr '\n' ' ' | grep -q "^OFF 300 0 0" || fail "bad OFF header"
-  run "${SMALL[@]}" IN_UPPER.XYZ 2>/dev/null; cp in.xyz UPPER.XYZ
+  cp in.xyz UPPER.XYZ
   run "${SMALL[@]}" UPPER.XYZ upper_out.Ply; expect_rc 0
   # Cross-format: properties the output format cannot store are reported, not silently lost.
   run "${SMALL[@]}" in.ply lossy.xyz; expect_rc 0
