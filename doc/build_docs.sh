@@ -6,7 +6,7 @@ set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 out=build-docs
-log=$out/doxygen_warnings.log
+log=doc/doxygen_warnings.log
 rm -rf "$out/html"
 mkdir -p "$out"
 : > "$log"
