@@ -11,12 +11,13 @@
 #   NONLOCAL_DEMO_SKIP_APT=1 do not apt-get install (the packages are already there)
 #   NONLOCAL_DEMO_SCREENSHOTS=DIR  also keep the dialog/result screenshots in DIR
 #
-# Two runs of the demo:
+# Three runs of the demo (and one for screenshots):
 #  1. scripted: the demo's Qt Script command-line arguments ('qtscript:...') call the
 #     plugin's scripting slots smooth_selected_item() and save_selected_item_as_xyz();
 #  2. interactive: the menu action is triggered, the real dialog opens, a screenshot is
 #     taken, Return is pressed (xdotool) to accept the defaults, the result is saved and
-#     screenshot.
+#     screenshot;
+#  3. cancel: the progress dialog's Cancel button stops a long run, the points are unchanged.
 set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -25,6 +26,20 @@ jobs=${NONLOCAL_DEMO_JOBS:-2}
 start=$(date +%s)
 step() { echo "=== [$(( $(date +%s) - start )) s] $*"; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# wait_window REGEX SECONDS: prints the id of a visible window whose name matches. Polls
+# instead of `xdotool search --sync`, which aborts on an X error when a window it is
+# looking at disappears meanwhile (the demo opens and closes transient windows).
+# Matches the names itself: `xdotool search --name` misses the progress dialog.
+wait_window() {
+  local tries=$(( $2 * 2 )) w
+  for (( ; tries > 0; tries-- )); do
+    for w in $(xdotool search --onlyvisible --class Polyhedron_3 2> /dev/null); do
+      [[ $(xdotool getwindowname "$w" 2> /dev/null) =~ $1 ]] && { echo "$w"; return 0; }
+    done
+    sleep 0.5
+  done
+  return 1
+}
 
 packages=(
   cmake make g++ python3
@@ -103,7 +118,7 @@ step "screenshots of the input and of Operations > Point Set Processing"
 ortho='viewer.SetOrthoProjection(true)'   # the tube seen along z as a square outline
 "$demo" --no-autostart tube.xyz "qtscript:$ortho" > menu.log 2>&1 &
 demo_pid=$!
-if timeout 60 xdotool search --sync --onlyvisible --name "CGAL Polyhedron Demo" > /dev/null 2>&1; then
+if wait_window "CGAL Polyhedron Demo" 60 > /dev/null; then
   sleep 2
   import -window root before.png
   # Menu positions for the 1280x900 window set above.
@@ -125,7 +140,7 @@ step "interactive run: the action's dialog, accepted with Return"
   'qtscript:nonlocal_smoothing_plugin.save_selected_item_as_xyz("'$work'/interactive.xyz")' \
   > interactive.log 2>&1 &
 demo_pid=$!
-dialog=$(timeout 120 xdotool search --sync --onlyvisible --name "Non-local Position Smoothing" | head -1) \
+dialog=$(wait_window "Non-local Position Smoothing" 120) \
   || { tail -30 interactive.log; fail "the dialog did not open"; }
 sleep 1
 import -window root dialog.png
@@ -149,6 +164,30 @@ grep "Non-local smoothing:" interactive.log || { tail -30 interactive.log; fail 
 python3 "$repo/demo/scripts/compare_point_sets.py" --open-ends tube.xyz interactive.xyz \
   || fail "interactive run: the points were not smoothed"
 
+# 4. Cancel: a point set large enough to take minutes; the progress dialog's Cancel button
+# (clicked by xdotool) must stop the run and leave every point where it was.
+step "cancel run: Cancel in the progress dialog leaves the points unchanged"
+python3 "$repo/demo/scripts/make_noisy_cube.py" big.xyz --open-ends --points 60000 --noise 0.005 --seed 2
+"$demo" --no-autostart big.xyz \
+  'qtscript:print("smooth_selected_item returned " + nonlocal_smoothing_plugin.smooth_selected_item(50, 0.025, 1, 1))' \
+  'qtscript:nonlocal_smoothing_plugin.save_selected_item_as_xyz("'$work'/cancelled.xyz")' \
+  'qtscript:quit()' > cancel.log 2>&1 &
+demo_pid=$!
+# The progress dialog's title is the application's name.
+progress=$(wait_window "^Polyhedron_3 demo$" 120) \
+  || { tail -30 cancel.log; fail "no progress dialog"; }
+sleep 2
+eval "$(xdotool getwindowgeometry --shell "$progress")"
+xdotool mousemove --window "$progress" $(( WIDTH - 52 )) $(( HEIGHT - 24 )) click 1
+timeout 120 tail --pid="$demo_pid" -f /dev/null || fail "the demo did not stop after Cancel"
+wait "$demo_pid" 2> /dev/null || true
+demo_pid=
+grep -q "cancelled; the points are unchanged" cancel.log \
+  || { tail -30 cancel.log; fail "the run was not cancelled"; }
+grep -q "smooth_selected_item returned false" cancel.log || fail "cancelled run did not return false"
+python3 "$repo/demo/scripts/compare_point_sets.py" --unchanged big.xyz cancelled.xyz \
+  || fail "cancel run: points moved"
+
 # Before/after close-up of the viewer (same camera: both runs start from the same view).
 if [[ -f before.png ]]; then
   convert -respect-parentheses \
@@ -165,5 +204,5 @@ if [[ -n "${NONLOCAL_DEMO_SCREENSHOTS:-}" ]]; then
   cp dialog.png result.png $(ls menu.png dialog_only.png before_after.png 2> /dev/null) "$NONLOCAL_DEMO_SCREENSHOTS"/
 fi
 step "demo plugin check passed (screenshots in $work)"
-# Two checks: the scripted run and the dialog run (any failure exited above).
-echo "demo: 2 passed, 0 failed"
+# Three checks: scripted run, dialog run, cancel (any failure exited above).
+echo "demo: 3 passed, 0 failed"

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks that the demo plugin smoothed a noisy cube or tube made by make_noisy_cube.py.
 
-Fails (exit 1) unless: both files are XYZ point sets with the same number of points, all
+With --unchanged, fails unless no point moved at all. Otherwise fails (exit 1) unless: both files are XYZ point sets with the same number of points, all
 coordinates finite, the points moved (mean displacement above --min-displacement bounding-box
 diagonals), and the result is not farther from the cube's (tube's) surface than the input.
 Standard library only.
@@ -44,6 +44,8 @@ def main():
     parser.add_argument("--min-displacement", type=float, default=1e-4)
     parser.add_argument("--open-ends", action="store_true",
                         help="the input is a square tube (make_noisy_cube.py --open-ends)")
+    parser.add_argument("--unchanged", action="store_true",
+                        help="check instead that no point moved (an interrupted run)")
     args = parser.parse_args()
 
     try:
@@ -71,6 +73,12 @@ def main():
           % (mean_moved, max(moved) / diagonal, sum(m > 0 for m in moved), len(moved)))
     print("mean distance to the surface: input %.3g, result %.3g bbox diagonals"
           % (d_before, d_after))
+    if args.unchanged:
+        if max(moved) > 0:
+            print("FAIL: %d points moved" % sum(m > 0 for m in moved))
+            return 1
+        print("OK: unchanged")
+        return 0
     if mean_moved < args.min_displacement:
         print("FAIL: the points did not move")
         return 1
