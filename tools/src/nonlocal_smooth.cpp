@@ -249,7 +249,7 @@ int run(const std::vector<std::string>& args)
   const std::size_t k = settings.neighbors ? *settings.neighbors : T::default_number_of_neighbors(points.size());
   if(points.size() <= k)
     throw Runtime_error("INPUT " + in_quotes(o.input) + " has " + std::to_string(points.size()) +
-                        " points, too few for K = " + std::to_string(k) + " (at least " + std::to_string(k + 1) +
+                        (points.size() == 1 ? " point" : " points") + ", too few for K = " + std::to_string(k) + " (at least " + std::to_string(k + 1) +
                         " needed; lower --neighbors)");
 
   // Smoothing.

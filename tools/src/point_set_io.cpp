@@ -328,7 +328,9 @@ void read_ply(const std::string& path, std::ifstream& in, Point_set& points, Rea
     diagnostic = capture.first_line();
   }
   if(!ok)
-    malformed(path, "PLY", diagnostic.empty() ? "truncated or invalid data" : diagnostic);
+    malformed(path, "PLY", !diagnostic.empty() ? diagnostic
+                           : info.ply_binary ? "truncated data"
+                           : "truncated data or a value that is not a finite number");
   if(points.size() != h.vertex_count)
     malformed(path, "PLY", "the header announces " + std::to_string(h.vertex_count) + " vertices, read " +
                            std::to_string(points.size()));
