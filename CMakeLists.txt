@@ -63,6 +63,10 @@ if(EXISTS ${NONLOCAL_CGAL_DATA_ARCHIVE} AND NOT EXISTS ${NONLOCAL_DATA_DIR}/data
 endif()
 set(NONLOCAL_MESH_DIR ${NONLOCAL_DATA_DIR}/data/meshes)
 
+if(NONLOCAL_BUILD_TESTS)
+  enable_testing()
+endif()
+
 # Test/benchmark/tool support code (sampling, noise, metrics): not installed.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/support/CMakeLists.txt)
   add_subdirectory(support)
@@ -76,9 +80,6 @@ foreach(_sub test examples benchmark tools)
     set(_opt NONLOCAL_BUILD_${_SUB})
   endif()
   if(${_opt} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_sub}/CMakeLists.txt)
-    if(_sub STREQUAL "test")
-      enable_testing()
-    endif()
     add_subdirectory(${_sub})
   endif()
 endforeach()

@@ -40,16 +40,6 @@ namespace Point_set_processing_3 {
 namespace internal {
 namespace Nonlocal_smoothing {
 
-// The paper's guidance (Experimental Setup and its parameter table): K in [50, 150], larger for larger
-// clouds; the table uses 80 around 30k points, 100 around 50k, 120 above 60k-100k.
-inline unsigned int default_number_of_neighbors(std::size_t n)
-{
-  if(n < 20000) return 50;
-  if(n < 40000) return 80;
-  if(n < 80000) return 100;
-  return 120;
-}
-
 class Stopwatch
 {
   std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
@@ -213,8 +203,9 @@ nonlocal_position_smooth_point_set(PointRange& points,
   const PointMap point_map = NP_helper::get_point_map(points, np);
   const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
   const unsigned int k = choose_parameter(get_parameter(np, NLnp::number_of_neighbors),
-                                          NL::default_number_of_neighbors(n));
-  const double theta = choose_parameter(get_parameter(np, NLnp::similarity_threshold), 0.01);
+                                          Nonlocal_smoothing::default_number_of_neighbors(n));
+  const double theta = choose_parameter(get_parameter(np, NLnp::similarity_threshold),
+                                          Nonlocal_smoothing::default_similarity_threshold);
   const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 1);
   const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
                                                          typename Kernel::FT(0)));

@@ -25,7 +25,7 @@ CGAL::Nonlocal_smoothing::Statistics smooth_with(Point_set& points, const Smooth
                    .neighbor_radius(s.radius.value_or(0.))
                    .callback(callback),
                  NLP::number_of_neighbors(k),
-                 NLP::similarity_threshold(s.threshold.value_or(0.025)),
+                 NLP::similarity_threshold(s.threshold.value_or(CGAL::Nonlocal_smoothing::default_similarity_threshold)),
                  NLP::iteration_scheme(s.scheme.value_or(CGAL::Nonlocal_smoothing::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES)),
                  NLP::maximum_similar_patches(s.max_similar.value_or(std::size_t(0))));
   if(!s.variant)

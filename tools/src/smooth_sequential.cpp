@@ -23,7 +23,7 @@ Smoothing_settings::Variant improved_variant()
 
 std::size_t default_number_of_neighbors(std::size_t n)
 {
-  return CGAL::Point_set_processing_3::internal::Nonlocal_smoothing::default_number_of_neighbors(n);
+  return CGAL::Nonlocal_smoothing::default_number_of_neighbors(n);
 }
 
 CGAL::Nonlocal_smoothing::Statistics smooth_sequential(Point_set& points, const Smoothing_settings& settings,

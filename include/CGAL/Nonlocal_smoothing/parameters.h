@@ -68,6 +68,24 @@ enum class Update_rule
   NORMAL_HEIGHT
 };
 
+/// \ingroup PkgNonlocalSmoothingRef
+/// The default patch size \f$K\f$ for `n` points, from the paper's guidance (Experimental Setup and
+/// its parameter table): \f$K \in [50, 150]\f$, larger for larger clouds; the table uses 80 around
+/// 30k points, 100 around 50k, 120 above 60k-100k.
+inline unsigned int default_number_of_neighbors(std::size_t n)
+{
+  if(n < 20000) return 50;
+  if(n < 40000) return 80;
+  if(n < 80000) return 100;
+  return 120;
+}
+
+/// \ingroup PkgNonlocalSmoothingRef
+/// The default similarity threshold \f$\theta\f$, in the frame where the input's bounding box has unit
+/// diagonal: about 700 to 1000 similar patches per point on 10k-point CAD and scanned models with
+/// \f$K = 50\f$ (measured by `test/test_quality_real_data.cpp`).
+constexpr double default_similarity_threshold = 0.01;
+
 /// \cond SKIP_IN_MANUAL
 namespace internal_np {
 
