@@ -5,7 +5,5 @@ target_include_directories(nonlocal_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(nonlocal_support INTERFACE CGAL_nonlocal_smoothing)
 
 if(NONLOCAL_BUILD_TESTS)
-  # The top level enables testing only after this directory is added.
-  enable_testing()
   add_subdirectory(test)
 endif()
