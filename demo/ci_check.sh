@@ -164,10 +164,11 @@ grep "Non-local smoothing:" interactive.log || { tail -30 interactive.log; fail 
 python3 "$repo/demo/scripts/compare_point_sets.py" --open-ends tube.xyz interactive.xyz \
   || fail "interactive run: the points were not smoothed"
 
-# 4. Cancel: a point set large enough to take minutes; the progress dialog's Cancel button
-# (clicked by xdotool) must stop the run and leave every point where it was.
+# 4. Cancel: a point set large enough to take a while (100k points: minutes in 2026-12; if the
+# library gets much faster, raise it); the progress dialog's Cancel button (clicked by
+# xdotool) must stop the run and leave every point where it was.
 step "cancel run: Cancel in the progress dialog leaves the points unchanged"
-python3 "$repo/demo/scripts/make_noisy_cube.py" big.xyz --open-ends --points 60000 --noise 0.005 --seed 2
+python3 "$repo/demo/scripts/make_noisy_cube.py" big.xyz --open-ends --points 100000 --noise 0.005 --seed 2
 "$demo" --no-autostart big.xyz \
   'qtscript:print("smooth_selected_item returned " + nonlocal_smoothing_plugin.smooth_selected_item(50, 0.025, 1, 1))' \
   'qtscript:nonlocal_smoothing_plugin.save_selected_item_as_xyz("'$work'/cancelled.xyz")' \
@@ -176,14 +177,14 @@ demo_pid=$!
 # The progress dialog's title is the application's name.
 progress=$(wait_window "^Polyhedron_3 demo$" 120) \
   || { tail -30 cancel.log; fail "no progress dialog"; }
-sleep 2
+sleep 0.5
 eval "$(xdotool getwindowgeometry --shell "$progress")"
 xdotool mousemove --window "$progress" $(( WIDTH - 52 )) $(( HEIGHT - 24 )) click 1
 timeout 120 tail --pid="$demo_pid" -f /dev/null || fail "the demo did not stop after Cancel"
 wait "$demo_pid" 2> /dev/null || true
 demo_pid=
 grep -q "cancelled; the points are unchanged" cancel.log \
-  || { tail -30 cancel.log; fail "the run was not cancelled"; }
+  || { tail -30 cancel.log; fail "the run was not cancelled (finished before the click?)"; }
 grep -q "smooth_selected_item returned false" cancel.log || fail "cancelled run did not return false"
 python3 "$repo/demo/scripts/compare_point_sets.py" --unchanged big.xyz cancelled.xyz \
   || fail "cancel run: points moved"
