@@ -7,6 +7,10 @@ target_link_libraries(nonlocal_benchmark_runners PUBLIC nonlocal_support)
 
 set(NONLOCAL_HAVE_PCL OFF)
 if(NONLOCAL_BENCHMARK_WITH_PCL)
+  # PCL's config loads VTK (an optional dependency of pcl_surface that MLS does not use); Debian's
+  # VTK targets then need MPI::MPI_C and the generate step of the whole project fails. Keep VTK out
+  # (directory scope: only this folder).
+  set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
   find_package(PCL 1.10 QUIET COMPONENTS common search surface)
   if(PCL_FOUND)
     set(NONLOCAL_HAVE_PCL ON)
