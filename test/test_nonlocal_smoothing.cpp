@@ -55,10 +55,14 @@ static std::vector<Point> smoothed(std::vector<Point> pts, const Params& np)
   return pts;
 }
 
-static const auto base = NLP::combine(NLP::number_of_neighbors(20u), NLP::similarity_threshold(0.02));
+// The paper's variant and the improved one (the default).
+static const auto paper = NLP::combine(NLP::number_of_neighbors(20u), NLP::similarity_threshold(0.02),
+                                       NLP::update_rule(NL::Update_rule::CANONICAL_MEAN));
+static const auto improved = NLP::number_of_neighbors(20u);
 
 static void quality_and_statistics()
 {
+  const auto& base = paper;
   std::vector<Point> pts = noisy_sphere(3000, 0.02, 1);
   const double before = sphere_error(pts);
   const NL::Statistics st = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(pts, base);
@@ -78,7 +82,8 @@ static void quality_and_statistics()
   NL_CHECK(std::abs(st.mean_displacement - it.mean_displacement) < 1e-9);
 }
 
-static void sequential_equals_parallel()
+template <typename NP>
+static void sequential_equals_parallel(const NP& base)
 {
   const std::vector<Point> pts = noisy_sphere(2500, 0.02, 2);
   for(auto scheme : { NL::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES, NL::Iteration_scheme::REUSE_FIRST_SEARCH })
@@ -94,7 +99,8 @@ static void sequential_equals_parallel()
   }
 }
 
-static void equivariance()
+template <typename NP>
+static void equivariance(const NP& base)
 {
   const std::vector<Point> pts = noisy_sphere(2000, 0.02, 3);
   const std::vector<Point> ref = smoothed(pts, base);
@@ -134,8 +140,7 @@ static void equivariance()
     return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) + CGAL::square(b.zmax() - b.zmin()));
   };
   const double ratio = diagonal(pts) / diagonal(rotated);
-  const std::vector<Point> rot_out = smoothed(rotated, NLP::combine(NLP::number_of_neighbors(20u),
-                                                                    NLP::similarity_threshold(0.02 * ratio)));
+  const std::vector<Point> rot_out = smoothed(rotated, NLP::combine(base, NLP::similarity_threshold(0.02 * ratio)));
   std::vector<double> err;
   for(std::size_t i = 0; i < pts.size(); ++i)
     err.push_back(std::sqrt(CGAL::squared_distance(rot_out[i], rotate(ref[i]))) / diag);
@@ -147,6 +152,7 @@ static void equivariance()
 
 static void schemes_and_cap()
 {
+  const auto& base = paper;
   const std::vector<Point> pts = noisy_sphere(2000, 0.02, 4);
   std::vector<Point> a = pts;
   const NL::Statistics s2 = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(a,
@@ -185,7 +191,8 @@ static void schemes_and_cap()
   NL_CHECK(sr.iterations_done == 1 && sphere_error(f) < sphere_error(pts));
 }
 
-static void point_types_and_kernels()
+template <typename NP>
+static void point_types_and_kernels(const NP& base)
 {
   const std::vector<Point> pts = noisy_sphere(800, 0.02, 5);
   const std::vector<Point> ref = smoothed(pts, base);
@@ -229,7 +236,8 @@ static void point_types_and_kernels()
   NL_CHECK(d == 0.);
 }
 
-static void callback_and_interruption()
+template <typename NP>
+static void callback_and_interruption(const NP& base)
 {
   const std::vector<Point> pts = noisy_sphere(1500, 0.02, 6);
   std::vector<double> seen;
@@ -254,7 +262,8 @@ static void callback_and_interruption()
   }
 }
 
-static void bad_input()
+template <typename NP>
+static void bad_input(const NP& base)
 {
   const std::vector<Point> pts = noisy_sphere(100, 0.02, 7);
   auto run = [](std::vector<Point> v, auto np) { CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(v, np); };
@@ -303,14 +312,50 @@ static void bad_input()
   NL_CHECK(zmax < 1e-9);
 }
 
+// The default call (the improved variant, no parameter) denoises, and the variant's components
+// cannot be mixed with the paper's.
+static void improved_variant()
+{
+  std::vector<Point> pts = noisy_sphere(3000, 0.02, 8);
+  const double before = sphere_error(pts);
+  std::vector<Point> a = pts;
+  const NL::Statistics st = CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(a);
+  std::cout << "default call: sphere error " << before << " -> " << sphere_error(a) << ", iterations "
+            << st.iterations_done << std::endl;
+  NL_CHECK(sphere_error(a) < 0.75 * before);
+  NL_CHECK(st.iterations_done == 2 && st.number_of_neighbors == 50);
+  std::vector<Point> b = pts;
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(b, NLP::combine(
+    NLP::update_rule(NL::Update_rule::NORMAL_HEIGHT), NLP::descriptor(NL::Descriptor::HEIGHT_RINGS),
+    NLP::frame_orientation(NL::Frame_orientation::MST_PROPAGATION)));
+  NL_CHECK(max_distance(a, b) == 0.);
+  // Choosing one paper component selects the paper's pipeline.
+  std::vector<Point> c = pts, d = pts;
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(c, NLP::descriptor(NL::Descriptor::RPCA_SINGULAR_VALUES));
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(d, NLP::update_rule(NL::Update_rule::CANONICAL_MEAN));
+  NL_CHECK(max_distance(c, d) == 0. && max_distance(c, a) > 0.);
+  std::vector<Point> e = pts;
+  NL_CHECK_THROWS(CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(e, NLP::combine(
+    NLP::update_rule(NL::Update_rule::NORMAL_HEIGHT), NLP::descriptor(NL::Descriptor::RPCA_SINGULAR_VALUES))));
+  NL_CHECK(max_distance(e, pts) == 0.);
+}
+
 int main()
 {
   quality_and_statistics();
-  sequential_equals_parallel();
-  equivariance();
   schemes_and_cap();
-  point_types_and_kernels();
-  callback_and_interruption();
-  bad_input();
+  std::cout << "-- the paper's variant" << std::endl;
+  sequential_equals_parallel(paper);
+  equivariance(paper);
+  point_types_and_kernels(paper);
+  callback_and_interruption(paper);
+  bad_input(paper);
+  std::cout << "-- the improved variant" << std::endl;
+  improved_variant();
+  sequential_equals_parallel(improved);
+  equivariance(improved);
+  point_types_and_kernels(improved);
+  callback_and_interruption(improved);
+  bad_input(improved);
   return nonlocal_test_result();
 }

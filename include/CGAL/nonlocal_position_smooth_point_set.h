@@ -125,9 +125,26 @@ inline std::vector<Index> iota_indices(std::size_t n)
                        larger \f$K\f$, adjust \f$\theta\f$ using `Statistics::mean_similar_patches()`.}
      \cgalParamNEnd
      \cgalParamNBegin{number_of_iterations}
-       \cgalParamDescription{the number of iterations of patch search and position update}
+       \cgalParamDescription{the number of iterations}
        \cgalParamType{unsigned int}
-       \cgalParamDefault{`1`}
+       \cgalParamDefault{`2` with the improved variant (the default), `1` with the paper's}
+     \cgalParamNEnd
+     \cgalParamNBegin{update_rule}
+       \cgalParamDescription{the variant: `Update_rule::NORMAL_HEIGHT` (default) runs the improved pipeline
+                             (patches' PCA frames oriented by minimum-spanning-tree propagation, sign-aware
+                             height-ring descriptors, a local quadric fit corrected by the similarity-weighted
+                             mean residual of peer patches, moves along the normal only, noise level estimated
+                             so that no threshold is needed); `Update_rule::CANONICAL_MEAN` runs the paper's;
+                             `CGAL::Nonlocal_smoothing::parameters::update_rule()`}
+       \cgalParamType{`CGAL::Nonlocal_smoothing::Update_rule`}
+       \cgalParamDefault{`Update_rule::NORMAL_HEIGHT`, unless `descriptor` or `frame_orientation` is set to the paper's}
+       \cgalParamExtra{`descriptor` (`Descriptor::HEIGHT_RINGS` / `RPCA_SINGULAR_VALUES`) and `frame_orientation`
+                       (`Frame_orientation::MST_PROPAGATION` / `OCTANT_FLIPS`) name the other two components;
+                       setting any one of the three to the paper's value selects the paper's pipeline, and
+                       mixing components of both throws `std::invalid_argument`. `similarity_threshold`,
+                       `iteration_scheme`, `maximum_similar_patches`, `descriptor_frame` and `rpca_traits`
+                       apply to the paper's pipeline only; with the improved one,
+                       `Iteration_statistics::mean_similar_patches` is the effective number of weighted peers.}
      \cgalParamNEnd
      \cgalParamNBegin{iteration_scheme}
        \cgalParamDescription{whether later iterations recompute similar sets (scheme 1) or reuse the first
@@ -206,7 +223,6 @@ nonlocal_position_smooth_point_set(PointRange& points,
                                           Nonlocal_smoothing::default_number_of_neighbors(n));
   const double theta = choose_parameter(get_parameter(np, NLnp::similarity_threshold),
                                           Nonlocal_smoothing::default_similarity_threshold);
-  const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 1);
   const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
                                                          typename Kernel::FT(0)));
   const Iteration_scheme scheme = choose_parameter(get_parameter(np, NLnp::iteration_scheme),
@@ -219,8 +235,29 @@ nonlocal_position_smooth_point_set(PointRange& points,
   const std::function<bool(double)>& callback = choose_parameter(get_parameter(np, internal_np::callback),
                                                                  std::function<bool(double)>());
 
-  const Nonlocal_smoothing::Update_rule update_rule =
-    choose_parameter(get_parameter(np, NLnp::update_rule), Nonlocal_smoothing::Update_rule::CANONICAL_MEAN);
+  // The variant: the improved pipeline (height rings, MST-oriented frames, normal-height update)
+  // unless one of its three components is explicitly set to the paper's; mixed combinations are not
+  // implemented and are rejected below.
+  using Nonlocal_smoothing::Descriptor;
+  using Nonlocal_smoothing::Frame_orientation;
+  using Nonlocal_smoothing::Update_rule;
+  const bool paper_requested =
+    (!parameters::is_default_parameter<NamedParameters, NLnp::update_rule_t>::value &&
+     choose_parameter(get_parameter(np, NLnp::update_rule), Update_rule::NORMAL_HEIGHT) == Update_rule::CANONICAL_MEAN) ||
+    (!parameters::is_default_parameter<NamedParameters, NLnp::descriptor_t>::value &&
+     choose_parameter(get_parameter(np, NLnp::descriptor), Descriptor::HEIGHT_RINGS) == Descriptor::RPCA_SINGULAR_VALUES) ||
+    (!parameters::is_default_parameter<NamedParameters, NLnp::frame_orientation_t>::value &&
+     choose_parameter(get_parameter(np, NLnp::frame_orientation), Frame_orientation::MST_PROPAGATION) == Frame_orientation::OCTANT_FLIPS);
+  const Update_rule update_rule = choose_parameter(get_parameter(np, NLnp::update_rule),
+    paper_requested ? Update_rule::CANONICAL_MEAN : Update_rule::NORMAL_HEIGHT);
+  const Descriptor descriptor = choose_parameter(get_parameter(np, NLnp::descriptor),
+    paper_requested ? Descriptor::RPCA_SINGULAR_VALUES : Descriptor::HEIGHT_RINGS);
+  const Frame_orientation orientation = choose_parameter(get_parameter(np, NLnp::frame_orientation),
+    paper_requested ? Frame_orientation::OCTANT_FLIPS : Frame_orientation::MST_PROPAGATION);
+  const bool improved = update_rule == Update_rule::NORMAL_HEIGHT;
+  // The improved variant is measured best with two iterations (research/NOTES.md), the paper's with one.
+  const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
+                                                   improved ? 2u : 1u);
 
   const std::string who = "nonlocal_position_smooth_point_set: ";
   if(n == 0)
@@ -238,6 +275,10 @@ nonlocal_position_smooth_point_set(PointRange& points,
     throw std::invalid_argument(who + "neighbor_radius must be non-negative and finite");
   if(scheme != Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES && scheme != Iteration_scheme::REUSE_FIRST_SEARCH)
     throw std::invalid_argument(who + "unknown iteration_scheme");
+  if(improved != (descriptor == Descriptor::HEIGHT_RINGS) || improved != (orientation == Frame_orientation::MST_PROPAGATION))
+    throw std::invalid_argument(who + "unsupported combination of descriptor, frame_orientation and update_rule: "
+                                "use the paper's (RPCA_SINGULAR_VALUES, OCTANT_FLIPS, CANONICAL_MEAN) or the "
+                                "improved (HEIGHT_RINGS, MST_PROPAGATION, NORMAL_HEIGHT)");
 
   const NL::Normalized_frame frame(points.begin(), points.end(), point_map);
   std::vector<Eigen::Vector3d> positions = frame.points();
@@ -277,7 +318,7 @@ nonlocal_position_smooth_point_set(PointRange& points,
     Nonlocal_smoothing::Iteration_statistics is;
     NL::Stopwatch watch;
     // Issue 4: oriented frames + height rings + normal-height update (normal_height_pipeline.h).
-    if(update_rule == Nonlocal_smoothing::Update_rule::NORMAL_HEIGHT)
+    if(improved)
     {
       if(!NL::normal_height_iteration<ConcurrencyTag>(positions, k, radius / frame.diagonal(), advance,
                                                        updated, similar_count, is.times))
