@@ -43,7 +43,7 @@ namespace NLP = CGAL::Nonlocal_smoothing::parameters;
 struct Nonlocal_smoothing_settings
 {
   int number_of_neighbors = 50;
-  double similarity_threshold = 0.025;
+  double similarity_threshold = NLS::default_similarity_threshold;
   int number_of_iterations = 1;
   int maximum_similar_patches = 0; // 0: no cap
   NLS::Iteration_scheme scheme = NLS::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES;
@@ -99,10 +99,13 @@ class Point_set_demo_nonlocal_smoothing_dialog
 {
   Q_OBJECT
 public:
-  Point_set_demo_nonlocal_smoothing_dialog(QWidget* parent = nullptr)
+  // The defaults are the library's (K grows with the number of points).
+  Point_set_demo_nonlocal_smoothing_dialog(std::size_t number_of_points, QWidget* parent = nullptr)
     : QDialog(parent)
   {
     setupUi(this);
+    m_neighbors->setValue(int(NLS::default_number_of_neighbors(number_of_points)));
+    m_theta->setValue(NLS::default_similarity_threshold);
   }
 
   Nonlocal_smoothing_settings settings() const
@@ -265,7 +268,12 @@ void Polyhedron_demo_nonlocal_smoothing_plugin::on_actionNonlocalSmoothing_trigg
   if(item == nullptr)
     return;
 
-  Point_set_demo_nonlocal_smoothing_dialog dialog(mw);
+  const Point_set* points = item->point_set();
+  if(points == nullptr)
+    return;
+  Point_set_demo_nonlocal_smoothing_dialog dialog(
+    std::size_t(std::distance(points->all_or_selection_if_not_empty().begin(),
+                              points->all_or_selection_if_not_empty().end())), mw);
   if(!dialog.exec())
     return;
   smooth(item, dialog.settings(), dialog.keep_copy(), true);

@@ -195,7 +195,7 @@ if [[ -f before.png ]]; then
           \( before.png -crop 380x380+627+140 +repage -gravity north -splice 0x30 \
                -pointsize 20 -annotate +0+4 "noisy input (6000 points)" \) \
           \( result.png -crop 380x380+627+140 +repage -gravity north -splice 0x30 \
-               -pointsize 20 -annotate +0+4 "smoothed, K=50, theta=0.025" \) \
+               -pointsize 20 -annotate +0+4 "smoothed (dialog defaults)" \) \
           -bordercolor white -border 5 +append before_after.png \
     || echo "warning: no before/after image"
 fi
