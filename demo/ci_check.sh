@@ -56,14 +56,15 @@ if [[ "${NONLOCAL_DEMO_SKIP_APT:-0}" != 1 ]]; then
 fi
 
 step "configure $build"
+mkdir -p "$build"
 cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release \
   -DNONLOCAL_BUILD_DEMO_PLUGIN=ON -DNONLOCAL_BUILD_TESTS=OFF -DNONLOCAL_BUILD_EXAMPLES=OFF \
-  -DNONLOCAL_BUILD_BENCHMARKS=OFF -DNONLOCAL_BUILD_TOOLS=OFF > "$build.configure.log" 2>&1 \
-  || { tail -40 "$build.configure.log"; fail "configure"; }
+  -DNONLOCAL_BUILD_BENCHMARKS=OFF -DNONLOCAL_BUILD_TOOLS=OFF > "$build/ci_check.configure.log" 2>&1 \
+  || { tail -40 "$build/ci_check.configure.log"; fail "configure"; }
 
 step "build the demo core and the plugin (-j$jobs)"
-cmake --build "$build" --target nonlocal_demo -j"$jobs" > "$build.build.log" 2>&1 \
-  || { grep -B2 -A10 -m5 "error" "$build.build.log" || tail -40 "$build.build.log"; fail "build"; }
+cmake --build "$build" --target nonlocal_demo -j"$jobs" > "$build/ci_check.build.log" 2>&1 \
+  || { grep -B2 -A10 -m5 "error" "$build/ci_check.build.log" || tail -40 "$build/ci_check.build.log"; fail "build"; }
 
 demo_dir=$build/demo/Polyhedron
 demo=$demo_dir/Polyhedron_3
