@@ -44,8 +44,9 @@ struct Nonlocal_smoothing_settings
 {
   int number_of_neighbors = 50;
   double similarity_threshold = NLS::default_similarity_threshold;
-  int number_of_iterations = 1;
+  int number_of_iterations = 2;
   int maximum_similar_patches = 0; // 0: no cap
+  bool paper = false; // the paper's variant instead of the library's default (improved) one
   NLS::Iteration_scheme scheme = NLS::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES;
 };
 
@@ -74,6 +75,8 @@ struct Nonlocal_smoothing_functor
                        .number_of_iterations(settings.number_of_iterations)
                        .callback(*(this->callback())),
                      NLP::number_of_neighbors(std::size_t(settings.number_of_neighbors)),
+                     NLP::update_rule(settings.paper ? NLS::Update_rule::CANONICAL_MEAN
+                                                     : NLS::Update_rule::NORMAL_HEIGHT),
                      NLP::similarity_threshold(settings.similarity_threshold),
                      NLP::iteration_scheme(settings.scheme),
                      NLP::maximum_similar_patches(std::size_t(settings.maximum_similar_patches))));
@@ -106,6 +109,17 @@ public:
     setupUi(this);
     m_neighbors->setValue(int(NLS::default_number_of_neighbors(number_of_points)));
     m_theta->setValue(NLS::default_similarity_threshold);
+    // The threshold, the scheme and the cap only mean something to the paper's variant; each
+    // variant has its own best number of iterations (2 improved, 1 paper).
+    auto follow_variant = [this](int index)
+    {
+      const bool paper = index == 1;
+      for(QWidget* w : std::initializer_list<QWidget*>{ m_theta, label_theta, m_scheme, label_scheme, m_cap, label_cap })
+        w->setEnabled(paper);
+      m_iterations->setValue(paper ? 1 : 2);
+    };
+    connect(m_variant, QOverload<int>::of(&QComboBox::currentIndexChanged), this, follow_variant);
+    follow_variant(m_variant->currentIndex());
   }
 
   Nonlocal_smoothing_settings settings() const
@@ -114,6 +128,7 @@ public:
     s.number_of_neighbors = m_neighbors->value();
     s.similarity_threshold = m_theta->value();
     s.number_of_iterations = m_iterations->value();
+    s.paper = m_variant->currentIndex() == 1;
     s.maximum_similar_patches = m_cap->value();
     s.scheme = (m_scheme->currentIndex() == 1) ? NLS::Iteration_scheme::REUSE_FIRST_SEARCH
                                                : NLS::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES;
@@ -296,7 +311,9 @@ bool Polyhedron_demo_nonlocal_smoothing_plugin::smooth_selected_item(int number_
               << scheme << std::endl;
     return false;
   }
+  // The slot's parameters are the paper's (theta, scheme), so it runs the paper's variant.
   Nonlocal_smoothing_settings settings;
+  settings.paper = true;
   settings.number_of_neighbors = number_of_neighbors;
   settings.similarity_threshold = similarity_threshold;
   settings.number_of_iterations = number_of_iterations;
