@@ -24,13 +24,17 @@ if [ -z "$SKIP_SCALING" ]; then
 fi
 if [ -z "$SKIP_SPEED" ]; then
   # Issue 2 targets: 50k points, K = 100, theta giving ~1000-2000 similar patches per point.
+  # (theta 0.005: ~1450 similar patches with the paper's descriptor on fandisk 50k; the default
+  # variant's similar sets did not depend on theta when measured.)
   THETA=${SPEED_THETA:-0.005}
-  rm -f "$OUT/speed.csv"
-  for tag in parallel sequential; do
-    "$S" --n 50000 --K 100 --theta "$THETA" --tag $tag --csv "$OUT/speed.csv" | tee -a "$OUT/speed.log"
-  done
-  for n in ${SPEED_SCALING_N:-100000 300000 1000000}; do
-    "$S" --n "$n" --K 100 --theta "$THETA" --cap 1000 --tag parallel --csv "$OUT/speed.csv" | tee -a "$OUT/speed.log"
+  rm -f "$OUT/speed.csv" "$OUT/speed.log"
+  for variant in default paper; do
+    for tag in parallel sequential; do
+      "$S" --variant $variant --n 50000 --K 100 --theta "$THETA" --tag $tag --csv "$OUT/speed.csv" | tee -a "$OUT/speed.log"
+    done
+    for n in ${SPEED_SCALING_N:-100000 300000 1000000}; do
+      "$S" --variant $variant --n "$n" --K 100 --theta "$THETA" --cap 1000 --tag parallel --csv "$OUT/speed.csv" | tee -a "$OUT/speed.log"
+    done
   done
 fi
 SCALING_ARG=

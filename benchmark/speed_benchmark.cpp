@@ -32,6 +32,8 @@ const char* usage =
   "  --scheme 1|2       iteration scheme (default 1)\n"
   "  --cap C            maximum_similar_patches (default 0 = no cap)\n"
   "  --tag parallel|sequential  (default parallel)\n"
+  "  --variant default|paper  the library's default variant, or the paper's (RPCA singular values,\n"
+  "                     octant flips, canonical mean) (default: default)\n"
   "  --seed S           sampling/noise seed (default 1)\n"
   "  --csv FILE         append one line of results to FILE (header written if new)\n";
 
@@ -64,7 +66,7 @@ int main(int argc, char** argv)
 {
   try
   {
-    std::string model = "fandisk_large", tag = "parallel", csv;
+    std::string model = "fandisk_large", tag = "parallel", csv, variant = "default";
     std::size_t n = 50000, cap = 0;
     double noise = 0.01, theta = 0.025;
     unsigned int K = 100, iters = 1, seed = 1;
@@ -87,10 +89,13 @@ int main(int argc, char** argv)
       else if(a == "--scheme") scheme = std::stoi(value());
       else if(a == "--cap") cap = std::stoull(value());
       else if(a == "--tag") tag = value();
+      else if(a == "--variant") variant = value();
       else if(a == "--seed") seed = unsigned(std::stoul(value()));
       else if(a == "--csv") csv = value();
       else throw std::invalid_argument("unknown option " + a + " (see --help)");
     }
+    if(variant != "default" && variant != "paper")
+      throw std::invalid_argument("--variant must be default or paper");
     if(tag != "parallel" && tag != "sequential")
       throw std::invalid_argument("--tag must be parallel or sequential");
     if(scheme != 1 && scheme != 2)
@@ -107,14 +112,20 @@ int main(int argc, char** argv)
                                              : NL::Iteration_scheme::REUSE_FIRST_SEARCH,
                                  NLP::number_of_neighbors(K, NLP::similarity_threshold(theta).number_of_iterations(iters))));
     Timer timer;
-    const NL::Statistics stats = tag == "parallel" ? run<CGAL::Parallel_tag>(points, np)
-                                                   : run<CGAL::Sequential_tag>(points, np);
+    const auto paper = NLP::update_rule(NL::Update_rule::CANONICAL_MEAN,
+                         NLP::frame_orientation(NL::Frame_orientation::OCTANT_FLIPS,
+                           NLP::descriptor(NL::Descriptor::RPCA_SINGULAR_VALUES, np)));
+    const NL::Statistics stats =
+      variant == "paper" ? (tag == "parallel" ? run<CGAL::Parallel_tag>(points, paper)
+                                              : run<CGAL::Sequential_tag>(points, paper))
+                         : (tag == "parallel" ? run<CGAL::Parallel_tag>(points, np)
+                                              : run<CGAL::Sequential_tag>(points, np));
     const double seconds = timer.seconds();
     const double peak = process_peak_rss_mb();
 
     const std::string name = std::filesystem::path(model).stem().string();
     std::cout << std::fixed << std::setprecision(3) << name << " N=" << n << " K=" << K << " theta=" << theta
-              << " cap=" << cap << " scheme=" << scheme << " iters=" << iters << " tag=" << tag << "\n"
+              << " cap=" << cap << " variant=" << variant << " scheme=" << scheme << " iters=" << iters << " tag=" << tag << "\n"
               << "  total " << seconds << " s, peak RSS " << std::setprecision(1) << peak << " MiB (before the call "
               << rss_before << " MiB)\n";
     std::cout << "  iter  similar(mean/min/max)   neighbors descriptors  frames  search_index  update   total\n";
@@ -133,7 +144,7 @@ int main(int argc, char** argv)
       const bool fresh = !std::filesystem::exists(csv);
       std::ofstream out(csv, std::ios::app);
       if(fresh)
-        out << "model,n,K,theta,cap,scheme,iters,tag,seconds,peak_rss_mb,rss_before_mb,mean_similar,"
+        out << "model,variant,n,K,theta,cap,scheme,iters,tag,seconds,peak_rss_mb,rss_before_mb,mean_similar,"
                "max_similar,t_neighbors,t_descriptors,t_frames,t_search_index,t_update\n";
       const auto& it0 = stats.iterations.front();
       double t[5] = {0, 0, 0, 0, 0};
@@ -145,7 +156,7 @@ int main(int argc, char** argv)
         t[3] += it.times.search_index;
         t[4] += it.times.update;
       }
-      out << std::setprecision(6) << std::defaultfloat << name << ',' << n << ',' << K << ',' << theta << ',' << cap
+      out << std::setprecision(6) << std::defaultfloat << name << ',' << variant << ',' << n << ',' << K << ',' << theta << ',' << cap
           << ',' << scheme << ',' << iters << ',' << tag << ',' << seconds << ',' << peak << ',' << rss_before << ','
           << it0.mean_similar_patches << ',' << it0.max_similar_patches << ',' << t[0] << ',' << t[1] << ','
           << t[2] << ',' << t[3] << ',' << t[4] << '\n';
