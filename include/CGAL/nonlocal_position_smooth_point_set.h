@@ -249,15 +249,14 @@ nonlocal_position_smooth_point_set(PointRange& points,
     (!parameters::is_default_parameter<NamedParameters, NLnp::frame_orientation_t>::value &&
      choose_parameter(get_parameter(np, NLnp::frame_orientation), Frame_orientation::MST_PROPAGATION) == Frame_orientation::OCTANT_FLIPS);
   const Update_rule update_rule = choose_parameter(get_parameter(np, NLnp::update_rule),
-    paper_requested ? Update_rule::CANONICAL_MEAN : Update_rule::NORMAL_HEIGHT);
+    paper_requested ? Update_rule::CANONICAL_MEAN : Nonlocal_smoothing::default_update_rule);
   const Descriptor descriptor = choose_parameter(get_parameter(np, NLnp::descriptor),
     paper_requested ? Descriptor::RPCA_SINGULAR_VALUES : Descriptor::HEIGHT_RINGS);
   const Frame_orientation orientation = choose_parameter(get_parameter(np, NLnp::frame_orientation),
     paper_requested ? Frame_orientation::OCTANT_FLIPS : Frame_orientation::MST_PROPAGATION);
   const bool improved = update_rule == Update_rule::NORMAL_HEIGHT;
-  // The improved variant is measured best with two iterations (research/NOTES.md), the paper's with one.
   const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
-                                                   improved ? 2u : 1u);
+                                                   Nonlocal_smoothing::default_number_of_iterations(update_rule));
 
   const std::string who = "nonlocal_position_smooth_point_set: ";
   if(n == 0)

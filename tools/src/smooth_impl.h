@@ -21,7 +21,8 @@ CGAL::Nonlocal_smoothing::Statistics smooth_with(Point_set& points, const Smooth
   const unsigned int k = static_cast<unsigned int>(s.neighbors ? *s.neighbors : default_number_of_neighbors(points.size()));
   const auto common =
     NLP::combine(CGAL::parameters::point_map(points.point_map())
-                   .number_of_iterations(s.iterations.value_or(1u))
+                   .number_of_iterations(s.iterations.value_or(CGAL::Nonlocal_smoothing::default_number_of_iterations(
+                     s.variant ? s.variant->update : CGAL::Nonlocal_smoothing::default_update_rule)))
                    .neighbor_radius(s.radius.value_or(0.))
                    .callback(callback),
                  NLP::number_of_neighbors(k),

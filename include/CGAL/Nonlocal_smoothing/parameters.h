@@ -86,6 +86,18 @@ inline unsigned int default_number_of_neighbors(std::size_t n)
 /// \f$K = 50\f$ (measured by `test/test_quality_real_data.cpp`).
 constexpr double default_similarity_threshold = 0.01;
 
+/// \ingroup PkgNonlocalSmoothingRef
+/// The default variant: the improved one (see the user manual).
+constexpr Update_rule default_update_rule = Update_rule::NORMAL_HEIGHT;
+
+/// \ingroup PkgNonlocalSmoothingRef
+/// The default number of iterations of a variant: 2 for the improved one (a second iteration still
+/// helps, a third is flat), 1 for the paper's (a second iteration of scheme 1 makes it worse).
+inline unsigned int default_number_of_iterations(Update_rule rule)
+{
+  return rule == Update_rule::NORMAL_HEIGHT ? 2u : 1u;
+}
+
 /// \cond SKIP_IN_MANUAL
 namespace internal_np {
 
