@@ -7,9 +7,12 @@
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
 
 #include <CGAL/Dimension.h>
+#include <CGAL/Euclidean_distance.h>
 #include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Kd_tree.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits.h>
+#include <CGAL/Splitters.h>
 
 #include <boost/iterator/function_output_iterator.hpp>
 
@@ -42,7 +45,9 @@ double squared_descriptor_distance(const std::array<double, D>& a, const std::ar
 // back). A query reports leaves in storage order, so per-patch data laid out by search position
 // is read nearly sequentially by the update loop instead of at random: on 50k points this is the
 // difference between a memory-bound and a compute-bound update.
-// With a cap, only the `cap` nearest in descriptor space are kept (ties by position).
+// With a cap, only the `cap` nearest in descriptor space are kept: they are found by a k-nearest
+// query (then filtered by theta) rather than by capping the range query, so that the cost per point
+// stays bounded when the similar sets grow with the density of the cloud.
 template <std::size_t D>
 class Similar_patch_search
 {
@@ -65,6 +70,8 @@ private:
   typedef CGAL::Search_traits<double, Entry, const double*, Construct_iterator, CGAL::Dimension_tag<int(D)> > Traits;
   typedef CGAL::Kd_tree<Traits> Tree;
   typedef CGAL::Fuzzy_sphere<Traits> Sphere;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits, CGAL::Euclidean_distance<Traits>,
+                                             CGAL::Sliding_midpoint<Traits>, Tree> Knn;
 
   // The KD-tree copies and assigns its output iterator, which a lambda cannot be.
   struct Collector
@@ -108,16 +115,24 @@ public:
     out.clear();
     scratch.clear();
     const Descriptor& v = m_descriptors[i];
-    // The fuzzy sphere reports points at distance <= theta; the strict test is redone exactly.
-    Sphere sphere(Entry{ v, Index(i) }, m_theta, 0.);
-    m_tree.search(boost::make_function_output_iterator(Collector{ this, &v, &scratch }), sphere);
-    if(cap > 0 && scratch.size() > cap)
+    if(cap > 0)
     {
-      std::nth_element(scratch.begin(), scratch.begin() + (cap - 1), scratch.end());
-      scratch.resize(cap);
+      const Knn knn(m_tree, Entry{ v, Index(i) }, unsigned(cap), 0., true, CGAL::Euclidean_distance<Traits>(), true);
+      for(const auto& hit : knn)
+      {
+        const double d2 = squared_descriptor_distance(v, hit.first.coordinates);
+        if(d2 < m_squared_theta)
+          scratch.emplace_back(d2, m_position[hit.first.index]);
+      }
       std::sort(scratch.begin(), scratch.end(),
                 [](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
                 { return a.second < b.second; });
+    }
+    else
+    {
+      // The fuzzy sphere reports points at distance <= theta; the strict test is redone exactly.
+      Sphere sphere(Entry{ v, Index(i) }, m_theta, 0.);
+      m_tree.search(boost::make_function_output_iterator(Collector{ this, &v, &scratch }), sphere);
     }
     out.reserve(scratch.size());
     for(const auto& s : scratch)
