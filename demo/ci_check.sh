@@ -96,6 +96,29 @@ trap cleanup EXIT
 for _ in $(seq 50); do xdpyinfo > /dev/null 2>&1 && break; sleep 0.2; done
 xdpyinfo > /dev/null 2>&1 || fail "Xvfb did not start on $DISPLAY"
 
+# Starts the demo in the background (demo_pid), logging to $1: waits until the X server accepts
+# clients, and retries when Qt could not connect to it (seen once on a loaded machine right after
+# the previous demo, killed, had left: "qt.qpa.xcb: could not connect to display").
+start_demo() {
+  local log=$1
+  shift
+  local attempt
+  for attempt in 1 2 3; do
+    for _ in $(seq 50); do xdpyinfo > /dev/null 2>&1 && break; sleep 0.2; done
+    "$demo" "$@" > "$log" 2>&1 &
+    demo_pid=$!
+    sleep 3
+    if kill -0 "$demo_pid" 2> /dev/null || ! grep -q "could not connect to display" "$log"; then
+      return 0
+    fi
+    echo "warning: the demo could not connect to $DISPLAY (attempt $attempt), retrying"
+    wait "$demo_pid" 2> /dev/null || true
+    demo_pid=
+    sleep 2
+  done
+  return 1
+}
+
 # Fresh demo settings: independent of a user's (plugin blacklist, loaders, ...), with a window
 # that fits the screen and points large enough to be seen on the screenshots.
 export XDG_CONFIG_HOME=$work/config
@@ -108,6 +131,7 @@ printf '[General]\npoints_size=3\n\n[MainWindow]\npos=@Point(0 0)\nsize=@Size(12
 step "scripted run: smooth_selected_item(K=30, theta=0.02, 1 iteration, scheme 1)"
 script_smooth='if(!nonlocal_smoothing_plugin.smooth_selected_item(30, 0.02, 1, 1)) throw "smoothing failed";'
 script_save='if(!nonlocal_smoothing_plugin.save_selected_item_as_xyz("'$work'/scripted.xyz")) throw "saving failed";'
+for _ in $(seq 50); do xdpyinfo > /dev/null 2>&1 && break; sleep 0.2; done
 timeout 600 "$demo" --no-autostart tube.xyz "qtscript:$script_smooth" "qtscript:$script_save" \
   'qtscript:quit()' > scripted.log 2>&1 || { tail -30 scripted.log; fail "scripted demo run"; }
 grep "Non-local smoothing:" scripted.log || { tail -30 scripted.log; fail "no smoothing report"; }
@@ -117,8 +141,7 @@ python3 "$repo/demo/scripts/compare_point_sets.py" --open-ends tube.xyz scripted
 # 2. Screenshots of the input and of the menu (cosmetic: only warns on failure).
 step "screenshots of the input and of Operations > Point Set Processing"
 ortho='viewer.SetOrthoProjection(true)'   # the tube seen along z as a square outline
-"$demo" --no-autostart tube.xyz "qtscript:$ortho" > menu.log 2>&1 &
-demo_pid=$!
+start_demo menu.log --no-autostart tube.xyz "qtscript:$ortho" || echo "warning: the demo did not start"
 if wait_window "CGAL Polyhedron Demo" 60 > /dev/null; then
   sleep 2
   import -window root before.png
@@ -137,10 +160,9 @@ demo_pid=
 # The dialog's exec() runs inside the 'qtscript:' argument: the next argument (saving) is
 # only evaluated once the dialog is closed and the smoothing done.
 step "interactive run: the action's dialog, accepted with Return"
-"$demo" --no-autostart tube.xyz "qtscript:$ortho" 'qtscript:actionNonlocalSmoothing.trigger()' \
+start_demo interactive.log --no-autostart tube.xyz "qtscript:$ortho" 'qtscript:actionNonlocalSmoothing.trigger()' \
   'qtscript:nonlocal_smoothing_plugin.save_selected_item_as_xyz("'$work'/interactive.xyz")' \
-  > interactive.log 2>&1 &
-demo_pid=$!
+  || { tail -30 interactive.log; fail "the demo did not start"; }
 dialog=$(wait_window "Non-local Position Smoothing" 120) \
   || { tail -30 interactive.log; fail "the dialog did not open"; }
 sleep 1
@@ -170,11 +192,10 @@ python3 "$repo/demo/scripts/compare_point_sets.py" --open-ends tube.xyz interact
 # xdotool) must stop the run and leave every point where it was.
 step "cancel run: Cancel in the progress dialog leaves the points unchanged"
 python3 "$repo/demo/scripts/make_noisy_cube.py" big.xyz --open-ends --points 100000 --noise 0.005 --seed 2
-"$demo" --no-autostart big.xyz \
+start_demo cancel.log --no-autostart big.xyz \
   'qtscript:print("smooth_selected_item returned " + nonlocal_smoothing_plugin.smooth_selected_item(50, 0.025, 1, 1))' \
   'qtscript:nonlocal_smoothing_plugin.save_selected_item_as_xyz("'$work'/cancelled.xyz")' \
-  'qtscript:quit()' > cancel.log 2>&1 &
-demo_pid=$!
+  'qtscript:quit()' || { tail -30 cancel.log; fail "the demo did not start"; }
 # The progress dialog's title is the application's name.
 progress=$(wait_window "^Polyhedron_3 demo$" 120) \
   || { tail -30 cancel.log; fail "no progress dialog"; }
