@@ -74,7 +74,7 @@ Run_output run_nonlocal(const Method& m, std::vector<Point_3>& points)
 {
   const std::size_t n = points.size();
   const unsigned int K = resolve_K(m, "K", n, paper_number_of_neighbors(n));
-  const double theta = m.number("theta", 0.025);
+  const double theta = m.number("theta", NL::default_similarity_threshold);
   const unsigned int iters = static_cast<unsigned int>(m.number("iters", 1));
   const int scheme = int(m.number("scheme", 1));
   if(scheme != 1 && scheme != 2)

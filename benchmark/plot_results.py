@@ -82,22 +82,25 @@ def plot_error_vs_noise(rows, out):
 
 
 def plot_time_vs_n(rows, out):
+    """Wall time and peak RSS against N, log-log, one line per method (skipped sizes left out)."""
     methods = method_order(rows)
     family = {r["method"]: r["family"] for r in rows}
-    fig, ax = plt.subplots(figsize=(7.5, 5))
-    for k, m in enumerate(methods):
-        if family[m] == "noisy":
-            continue
-        pts = sorted((r["n"], r["seconds"]) for r in rows if r["method"] == m and not r["skipped"])
-        if pts:
-            ax.plot(*zip(*pts), label=m, **style(m, family[m], k))
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("number of points N")
-    ax.set_ylabel("wall seconds (2 threads)")
-    ax.set_title("time vs N (%s, noise %g%%)" % (rows[0]["model"], rows[0]["noise"] * 100))
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5))
+    for ax, key, label in ((axes[0], "seconds", "wall seconds (2 threads)"),
+                           (axes[1], "peak_rss_mb", "peak RSS of the process (MiB)")):
+        for k, m in enumerate(methods):
+            if family[m] == "noisy":
+                continue
+            pts = sorted((r["n"], r[key]) for r in rows if r["method"] == m and not r["skipped"])
+            if pts:
+                ax.plot(*zip(*pts), label=m, **style(m, family[m], k))
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("number of points N")
+        ax.set_ylabel(label)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle("time and memory vs N (%s, noise %g%%, one call of each method)" % (rows[0]["model"], rows[0]["noise"] * 100))
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)

@@ -175,6 +175,16 @@ std::string machine_description()
   return s.str();
 }
 
+// "1-, 5- and 15-minute load averages": wall times mean little without it on a shared machine.
+std::string load_average()
+{
+  std::ifstream in("/proc/loadavg");
+  std::string one, five, fifteen;
+  if(!(in >> one >> five >> fifteen))
+    return "unknown";
+  return one + " " + five + " " + fifteen;
+}
+
 std::string today()
 {
   std::time_t t = std::time(nullptr);
@@ -220,12 +230,14 @@ void write_csv_row(std::ostream& out, const Row& r)
   out << csv_quote(r.run.params) << ',' << csv_quote(r.run.notes) << '\n';
 }
 
-void write_markdown(const Options& o, const std::vector<Row>& rows, double total_seconds)
+void write_markdown(const Options& o, const std::vector<Row>& rows, double total_seconds,
+                    const std::string& load_at_start)
 {
   std::ofstream md(o.out + "/results.md");
   md << "# Quality benchmark results\n\n"
      << "- Date: " << today() << "\n- Machine: " << machine_description() << "\n- Command: `" << o.command_line
      << "`\n- Total wall time: " << std::fixed << std::setprecision(1) << total_seconds << " s\n"
+     << "- Load average (1, 5, 15 min) at start: " << load_at_start << ", at end: " << load_average() << "\n"
      << "- Protocol: N points sampled uniformly by area (seed " << o.seed
      << "), centred at their centroid and scaled to unit bounding-box diagonal; Gaussian noise of "
         "sigma = level x diagonal per coordinate. Metrics in that frame: CD (x1e-5, mean squared NN distance "
@@ -391,6 +403,7 @@ int main(int argc, char** argv)
     csv << csv_header << '\n';
     std::vector<Row> rows;
     Timer total;
+    const std::string load_at_start = load_average();
     if(!reset_peak_rss())
       std::cerr << "note: /proc/self/clear_refs unavailable, RSS is the process peak so far" << std::endl;
 
@@ -448,7 +461,7 @@ int main(int argc, char** argv)
       }
     }
     csv.close();
-    write_markdown(o, rows, total.seconds());
+    write_markdown(o, rows, total.seconds(), load_at_start);
     std::cout << "wrote " << o.out << "/results.csv and results.md (" << total.seconds() << " s)" << std::endl;
     if(o.check && !check_results(o, rows.size()))
       return 1;

@@ -12,31 +12,43 @@ OUT=${2:-$HERE/results}
 Q=$BUILD/benchmark/nonlocal_quality_benchmark
 S=$BUILD/benchmark/nonlocal_speed_benchmark
 mkdir -p "$OUT"
+# Wall time of each stage, so the run's cost is on record beside its results.
+STAGES="$OUT/run_full.log"
+echo "run_full.sh started $(date -u '+%Y-%m-%d %H:%M:%S UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg)" > "$STAGES"
+stage_start() { STAGE_T0=$(date +%s); }
+stage_end() { echo "$1: $(( $(date +%s) - STAGE_T0 )) s" | tee -a "$STAGES"; }
 
 if [ -z "$SKIP_QUALITY" ]; then
+  stage_start
   "$Q" --methods "$HERE/methods.txt" --n 50000 --noise 0.005,0.01,0.015 \
        --models fandisk_large,armadillo,bunny00,ChineseDragon-10kv \
        --save-clouds fandisk_large:0.01 --out "$OUT" | tee "$OUT/quality.log"
+  stage_end "quality (4 models x 3 noise levels, 50k points)"
 fi
 if [ -z "$SKIP_SCALING" ]; then
+  stage_start
   "$Q" --methods "$HERE/methods_scaling.txt" --models fandisk_large --noise 0.01 \
        --n "${SCALING_N:-10000,25000,50000,100000,200000,1000000}" --out "$OUT/scaling" | tee "$OUT/scaling.log"
+  stage_end "time vs N (fandisk_large, 1%)"
 fi
 if [ -z "$SKIP_SPEED" ]; then
   # Issue 2 targets: 50k points, K = 100, theta giving ~1000-2000 similar patches per point.
   # (theta 0.005: ~1450 similar patches with the paper's descriptor on fandisk 50k; the default
   # variant's similar sets did not depend on theta when measured.)
   THETA=${SPEED_THETA:-0.005}
+  stage_start
   rm -f "$OUT/speed.csv" "$OUT/speed.log"
   for variant in default paper; do
     for tag in parallel sequential; do
       "$S" --variant $variant --n 50000 --K 100 --theta "$THETA" --tag $tag --csv "$OUT/speed.csv" | tee -a "$OUT/speed.log"
     done
     for n in ${SPEED_SCALING_N:-100000 300000 1000000}; do
-      "$S" --variant $variant --n "$n" --K 100 --theta "$THETA" --cap 1000 --tag parallel --csv "$OUT/speed.csv" | tee -a "$OUT/speed.log"
+      "$S" --variant $variant --n "$n" --K 100 --theta "$THETA" --cap 300 --tag parallel --csv "$OUT/speed.csv" | tee -a "$OUT/speed.log"
     done
   done
+  stage_end "speed of the core (both variants, 50k to 1M)"
 fi
 SCALING_ARG=
 [ -f "$OUT/scaling/results.csv" ] && SCALING_ARG="--scaling $OUT/scaling"
 /usr/bin/python3 "$HERE/plot_results.py" "$OUT" $SCALING_ARG --render fandisk_large:0.01
+echo "run_full.sh finished $(date -u '+%Y-%m-%d %H:%M:%S UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg)" >> "$STAGES"
