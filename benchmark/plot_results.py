@@ -47,17 +47,34 @@ def method_order(rows):
     return seen
 
 
-def style(method, family, i):
-    cmap = plt.get_cmap("tab20")
-    if family == "noisy":
-        return dict(color="black", linestyle="--", marker="x")
-    return dict(color=cmap(i % 20), linestyle="-" if family == "nonlocal" else ":", marker="o" if family == "nonlocal" else "s")
+PEER_COLOURS = ["tab:green", "tab:purple", "tab:brown", "tab:olive", "tab:cyan", "tab:gray", "tab:pink"]
+
+
+def styles(rows):
+    """One look per method: ours in solid lines (the paper's variant in blues, the default variant in
+    reds, darker = more iterations), peers dotted with squares in distinct colours, noisy dashed black."""
+    family = {r["method"]: r["family"] for r in rows}
+    methods = method_order(rows)
+    paper = [m for m in methods if family[m] == "nonlocal" and m.startswith("paper")]
+    default = [m for m in methods if family[m] == "nonlocal" and m not in paper]
+    peers = [m for m in methods if family[m] not in ("nonlocal", "noisy")]
+    out = {}
+    for m in methods:
+        if family[m] == "noisy":
+            out[m] = dict(color="black", linestyle="--", marker="x")
+        elif m in paper or m in default:
+            group, cmap = (paper, "Blues") if m in paper else (default, "Reds")
+            shade = 0.45 + 0.5 * group.index(m) / max(1, len(group) - 1)
+            out[m] = dict(color=plt.get_cmap(cmap)(shade), linestyle="-", marker="o")
+        else:
+            out[m] = dict(color=PEER_COLOURS[peers.index(m) % len(PEER_COLOURS)], linestyle=":", marker="s")
+    return out
 
 
 def plot_error_vs_noise(rows, out):
     models = list(dict.fromkeys(r["model"] for r in rows))
     methods = method_order(rows)
-    family = {r["method"]: r["family"] for r in rows}
+    look = styles(rows)
     metrics = [("cd_1e5", "CD (x1e-5)"), ("mse10_1e3", "MSE10 (x1e-3)"), ("p2s_mean_1e3", "P2S mean (x1e-3)")]
     fig, axes = plt.subplots(len(metrics), len(models), figsize=(4.2 * len(models), 3.3 * len(metrics)), squeeze=False)
     for j, model in enumerate(models):
@@ -67,7 +84,7 @@ def plot_error_vs_noise(rows, out):
                 pts = sorted((r["noise"] * 100, r[key]) for r in rows
                              if r["model"] == model and r["method"] == m and not r["skipped"])
                 if pts:
-                    ax.plot(*zip(*pts), label=m, **style(m, family[m], k))
+                    ax.plot(*zip(*pts), label=m, **look[m])
             ax.set_xlabel("noise (% of bbox diagonal)")
             ax.set_ylabel(label)
             ax.set_yscale("log")
@@ -85,6 +102,7 @@ def plot_time_vs_n(rows, out):
     """Wall time and peak RSS against N, log-log, one line per method (skipped sizes left out)."""
     methods = method_order(rows)
     family = {r["method"]: r["family"] for r in rows}
+    look = styles(rows)
     fig, axes = plt.subplots(1, 2, figsize=(13, 5))
     for ax, key, label in ((axes[0], "seconds", "wall seconds (2 threads)"),
                            (axes[1], "peak_rss_mb", "peak RSS of the process (MiB)")):
@@ -93,7 +111,7 @@ def plot_time_vs_n(rows, out):
                 continue
             pts = sorted((r["n"], r[key]) for r in rows if r["method"] == m and not r["skipped"])
             if pts:
-                ax.plot(*zip(*pts), label=m, **style(m, family[m], k))
+                ax.plot(*zip(*pts), label=m, **look[m])
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("number of points N")
@@ -106,13 +124,16 @@ def plot_time_vs_n(rows, out):
     plt.close(fig)
 
 
-def plot_render(rows, clouds, model, level, out):
+def plot_render(rows, clouds, model, level, out, ours_name):
+    """noisy / ours (the named row, else our best by CD) / the best peer by CD, coloured by P2S."""
     sel = [r for r in rows if r["model"] == model and abs(r["noise"] - level) < 1e-12 and not r["skipped"]]
-    ours = min((r for r in sel if r["family"] == "nonlocal"), key=lambda r: r["cd_1e5"], default=None)
+    ours = next((r for r in sel if r["method"] == ours_name), None) or \
+        min((r for r in sel if r["family"] == "nonlocal"), key=lambda r: r["cd_1e5"], default=None)
     peer = min((r for r in sel if r["family"] not in ("nonlocal", "noisy")), key=lambda r: r["cd_1e5"], default=None)
     picks = [r for r in [next((r for r in sel if r["family"] == "noisy"), None), ours, peer] if r]
     data = [np.loadtxt(os.path.join(clouds, "%s_%s.xyz" % (model, r["method"]))) for r in picks]
-    vmax = np.percentile(data[0][:, 3], 99)
+    # Colour scale from the smoothed clouds (the noisy one saturates), so ours and the peer differ visibly.
+    vmax = 1.3 * max(np.percentile(d[:, 3], 95) for d in data[1:]) if len(data) > 1 else np.percentile(data[0][:, 3], 99)
     rng = np.random.default_rng(0)
     fig = plt.figure(figsize=(5.5 * len(picks), 6.2))
     for i, (r, d) in enumerate(zip(picks, data)):
@@ -120,18 +141,19 @@ def plot_render(rows, clouds, model, level, out):
             d = d[rng.choice(len(d), 25000, replace=False)]
         ax = fig.add_subplot(1, len(picks), i + 1, projection="3d")
         size = 3.0 if len(d) < 10000 else 0.8
-        sc = ax.scatter(d[:, 0], d[:, 1], d[:, 2], c=d[:, 3], s=size, cmap="viridis", vmin=0, vmax=vmax, linewidths=0)
+        sc = ax.scatter(d[:, 0], d[:, 1], d[:, 2], c=np.minimum(d[:, 3], vmax), s=size, cmap="viridis",
+                        vmin=0, vmax=vmax, linewidths=0)
         ax.view_init(elev=20, azim=-60)
         try:
-            ax.set_box_aspect(np.ptp(d[:, :3], axis=0), zoom=1.5)
+            ax.set_box_aspect(np.ptp(d[:, :3], axis=0), zoom=1.2)
         except TypeError:  # matplotlib < 3.6
             ax.set_box_aspect(np.ptp(d[:, :3], axis=0))
         ax.set_axis_off()
         ax.set_title("%s\nCD %.2f  P2S mean %.2f (x1e-3)" % (r["method"], r["cd_1e5"], r["p2s_mean_1e3"]), fontsize=10)
     fig.subplots_adjust(left=0, right=1, top=0.88, bottom=0.12, wspace=0)
     cax = fig.add_axes([0.3, 0.07, 0.4, 0.025])
-    cb = fig.colorbar(sc, cax=cax, orientation="horizontal")
-    cb.set_label("point-to-surface distance (unit bbox diagonal)")
+    cb = fig.colorbar(sc, cax=cax, orientation="horizontal", extend="max")
+    cb.set_label("point-to-surface distance (unit bbox diagonal; larger values in the top colour)")
     fig.suptitle("%s, N = %d, noise %g%%" % (model, picks[0]["n"], level * 100))
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -202,6 +224,7 @@ def main():
     ap.add_argument("--scaling", default=None)
     ap.add_argument("--render", default=None, help="MODEL:LEVEL saved with --save-clouds")
     ap.add_argument("--feature-rich", default="fandisk_large")
+    ap.add_argument("--ours", default="default-i2", help="our row in the rendering (default: the library's default call)")
     a = ap.parse_args()
     rows = read_rows(os.path.join(a.results, "results.csv"))
     plot_error_vs_noise(rows, os.path.join(a.results, "error_vs_noise.png"))
@@ -211,7 +234,7 @@ def main():
     if a.render:
         model, level = a.render.rsplit(":", 1)
         plot_render(rows, os.path.join(a.results, "clouds"), model, float(level),
-                    os.path.join(a.results, "render_%s.png" % model))
+                    os.path.join(a.results, "render_%s.png" % model), a.ours)
     print("wrote plots and targets.md in", a.results)
 
 

@@ -1,7 +1,9 @@
 // Quality benchmark: CGAL::nonlocal_position_smooth_point_set side by side with its peers on points
 // sampled from real meshes, with Gaussian noise; writes results.csv and results.md.
 // Usage: nonlocal_quality_benchmark --help
+#include "arguments.h"
 #include "method_spec.h"
+#include "protocol.h"
 #include "resources.h"
 #include "runners.h"
 
@@ -83,14 +85,11 @@ Options parse(int argc, char** argv)
   bool methods_given = false, quick = false;
   for(int i = 0; i < argc; ++i)
     o.command_line += (i ? " " : "") + std::string(argv[i]);
-  for(int i = 1; i < argc; ++i)
+  Arguments args(argc, argv);
+  while(args.next())
   {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc)
-        throw std::invalid_argument("missing value after " + a);
-      return argv[++i];
-    };
+    const std::string& a = args.option();
+    auto value = [&]() { return args.value(); };
     if(a == "--help" || a == "-h")
     {
       std::cout << usage;
@@ -134,15 +133,6 @@ Options parse(int argc, char** argv)
       throw std::invalid_argument("noise levels must be finite and >= 0");
   return o;
 }
-
-std::string model_path(const Options& o, const std::string& model)
-{
-  if(fs::exists(model))
-    return model;
-  return o.mesh_dir + "/" + model + ".off";
-}
-
-std::string model_name(const std::string& model) { return fs::path(model).stem().string(); }
 
 std::string read_first_line_with(const std::string& file, const std::string& key)
 {
@@ -410,19 +400,15 @@ int main(int argc, char** argv)
     for(const std::string& model : o.models)
     {
       const std::string name = model_name(model);
-      const NS::Surface_mesh original_mesh = NS::read_mesh(model_path(o, model));
+      const NS::Surface_mesh original_mesh = NS::read_mesh(model_path(o.mesh_dir, model));
       for(std::size_t n : o.sizes)
       {
         NS::Surface_mesh mesh = original_mesh;
-        std::vector<Point_3> gt = NS::sample_mesh(mesh, n, o.seed);
-        NS::normalize(gt, mesh);
+        const std::vector<Point_3> gt = ground_truth(mesh, n, o.seed);
         for(std::size_t li = 0; li < o.noise.size(); ++li)
         {
           const double level = o.noise[li];
-          std::vector<Point_3> noisy = gt;
-          // The noise seed depends on the level only, so a level gets the same noise in every run.
-          NS::add_gaussian_noise(noisy, level, std::uint64_t(o.seed) * 1000003u +
-                                                 std::uint64_t(std::llround(level * 1e5)));
+          const std::vector<Point_3> noisy = noisy_copy(gt, level, o.seed);
           const bool save = !o.save_model.empty() && o.save_model == name && std::abs(level - o.save_noise) < 1e-12;
           for(const Method& m : methods)
           {

@@ -1,6 +1,8 @@
 // Speed and memory of CGAL::nonlocal_position_smooth_point_set alone (issue 2 targets): one
 // configuration per process so that getrusage's peak RSS belongs to that configuration.
 // Usage: nonlocal_speed_benchmark --help
+#include "arguments.h"
+#include "protocol.h"
 #include "resources.h"
 
 #include <CGAL/Nonlocal_smoothing/support/mesh_sampling.h>
@@ -27,7 +29,7 @@ const char* usage =
   "  --n N              points (default 50000)\n"
   "  --noise L          noise sigma / bbox diagonal (default 0.01)\n"
   "  --K K              patch size (default 100)\n"
-  "  --theta T          similarity threshold (default 0.025)\n"
+  "  --theta T          similarity threshold (default: the library's, 0.01)\n"
   "  --iters I          iterations (default 1)\n"
   "  --scheme 1|2       iteration scheme (default 1)\n"
   "  --cap C            maximum_similar_patches (default 0 = no cap)\n"
@@ -36,23 +38,6 @@ const char* usage =
   "                     octant flips, canonical mean) (default: default)\n"
   "  --seed S           sampling/noise seed (default 1)\n"
   "  --csv FILE         append one line of results to FILE (header written if new)\n";
-
-double current_rss_mb()
-{
-  std::ifstream f("/proc/self/status");
-  std::string key;
-  while(f >> key)
-  {
-    if(key == "VmRSS:")
-    {
-      double kb = 0;
-      f >> kb;
-      return kb / 1024.;
-    }
-    std::getline(f, key);
-  }
-  return 0;
-}
 
 template <typename Tag, typename NP>
 NL::Statistics run(std::vector<NS::Point_3>& points, const NP& np)
@@ -68,17 +53,14 @@ int main(int argc, char** argv)
   {
     std::string model = "fandisk_large", tag = "parallel", csv, variant = "default";
     std::size_t n = 50000, cap = 0;
-    double noise = 0.01, theta = 0.025;
+    double noise = 0.01, theta = NL::default_similarity_threshold;
     unsigned int K = 100, iters = 1, seed = 1;
     int scheme = 1;
-    for(int i = 1; i < argc; ++i)
+    Arguments args(argc, argv);
+    while(args.next())
     {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if(i + 1 >= argc)
-          throw std::invalid_argument("missing value after " + a);
-        return argv[++i];
-      };
+      const std::string& a = args.option();
+      auto value = [&]() { return args.value(); };
       if(a == "--help" || a == "-h") { std::cout << usage; return 0; }
       else if(a == "--model") model = value();
       else if(a == "--n") n = std::stoull(value());
@@ -100,11 +82,8 @@ int main(int argc, char** argv)
       throw std::invalid_argument("--tag must be parallel or sequential");
     if(scheme != 1 && scheme != 2)
       throw std::invalid_argument("--scheme must be 1 or 2");
-    const std::string path = std::filesystem::exists(model) ? model : std::string(NONLOCAL_MESH_DIR) + "/" + model + ".off";
-    NS::Surface_mesh mesh = NS::read_mesh(path);
-    std::vector<NS::Point_3> points = NS::sample_mesh(mesh, n, seed);
-    NS::normalize(points, mesh);
-    NS::add_gaussian_noise(points, noise, std::uint64_t(seed) * 1000003u + std::uint64_t(std::llround(noise * 1e5)));
+    NS::Surface_mesh mesh = NS::read_mesh(model_path(NONLOCAL_MESH_DIR, model));
+    std::vector<NS::Point_3> points = noisy_copy(ground_truth(mesh, n, seed), noise, seed);
     const double rss_before = current_rss_mb();
 
     const auto np = NLP::maximum_similar_patches(
@@ -123,7 +102,7 @@ int main(int argc, char** argv)
     const double seconds = timer.seconds();
     const double peak = process_peak_rss_mb();
 
-    const std::string name = std::filesystem::path(model).stem().string();
+    const std::string name = model_name(model);
     std::cout << std::fixed << std::setprecision(3) << name << " N=" << n << " K=" << K << " theta=" << theta
               << " cap=" << cap << " variant=" << variant << " scheme=" << scheme << " iters=" << iters << " tag=" << tag << "\n"
               << "  total " << seconds << " s, peak RSS " << std::setprecision(1) << peak << " MiB (before the call "

@@ -8,11 +8,18 @@ function(nonlocal_add_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "NONLOCAL_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;NONLOCAL_MESH_DIR=${NONLOCAL_MESH_DIR}")
 endfunction()
 
+# Stages of the paper's filter.
 nonlocal_add_test(test_rpca_traits)
 nonlocal_add_test(test_patches)
 nonlocal_add_test(test_similar_patch_search)
 nonlocal_add_test(test_canonical_alignment)
 nonlocal_add_test(test_canonical_mean_update)
+# Stages of the improved (default) variant: oriented frames, height rings, noise level, update.
+nonlocal_add_test(test_oriented_frames)
+nonlocal_add_test(test_height_ring_descriptor)
+nonlocal_add_test(test_normal_noise_estimation)
+nonlocal_add_test(test_normal_height_update)
+# The public function.
 nonlocal_add_test(test_named_parameters)
 nonlocal_add_test(test_nonlocal_smoothing)
 nonlocal_add_test(test_reference_crosscheck)
@@ -20,6 +27,23 @@ if(TARGET nonlocal_support)
   nonlocal_add_test(test_quality_real_data nonlocal_support)
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/issue4_tests.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/issue4_tests.cmake)
-endif()
+# Every installed header compiles on its own (CGAL's header-check convention): one translation
+# unit per header, built with the tests, so a missing #include fails the build.
+file(GLOB_RECURSE nonlocal_headers RELATIVE ${PROJECT_SOURCE_DIR}/include
+     ${PROJECT_SOURCE_DIR}/include/CGAL/*.h)
+set(nonlocal_header_sources)
+foreach(header ${nonlocal_headers})
+  string(MAKE_C_IDENTIFIER ${header} stem)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/header_check/${stem}.cpp)
+  set(content "#include <${header}>\n")
+  set(old "")
+  if(EXISTS ${source})
+    file(READ ${source} old)
+  endif()
+  if(NOT old STREQUAL content) # rewrite only when it changes: no rebuild at every configure
+    file(WRITE ${source} "${content}")
+  endif()
+  list(APPEND nonlocal_header_sources ${source})
+endforeach()
+add_library(nonlocal_header_check OBJECT ${nonlocal_header_sources})
+target_link_libraries(nonlocal_header_check PRIVATE CGAL_nonlocal_smoothing)

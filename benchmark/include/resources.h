@@ -42,14 +42,14 @@ inline bool reset_peak_rss()
   return bool(f);
 }
 
-// VmHWM (peak since the last reset) in MiB, or getrusage's process peak if unavailable.
-inline double peak_rss_mb()
+// A "Vm...:" line of /proc/self/status in MiB, or -1 if absent.
+inline double status_mb(const std::string& field)
 {
   std::ifstream f("/proc/self/status");
   std::string key;
   while(f >> key)
   {
-    if(key == "VmHWM:")
+    if(key == field)
     {
       double kb = 0;
       f >> kb;
@@ -57,7 +57,21 @@ inline double peak_rss_mb()
     }
     std::getline(f, key);
   }
-  return process_peak_rss_mb();
+  return -1.;
+}
+
+// Resident memory now, in MiB (0 if unavailable).
+inline double current_rss_mb()
+{
+  const double mb = status_mb("VmRSS:");
+  return mb < 0 ? 0. : mb;
+}
+
+// VmHWM (peak since the last reset) in MiB, or getrusage's process peak if unavailable.
+inline double peak_rss_mb()
+{
+  const double mb = status_mb("VmHWM:");
+  return mb < 0 ? process_peak_rss_mb() : mb;
 }
 
 } // namespace nonlocal_benchmark

@@ -15,6 +15,8 @@
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/rpca_descriptors.h>
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/similar_patch_search.h>
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normal_height_pipeline.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/indices.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/stopwatch.h>
 
 #include <CGAL/Point_set_processing_3/internal/Callback_wrapper.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -25,7 +27,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -34,37 +35,6 @@
 #include <vector>
 
 namespace CGAL {
-
-/// \cond SKIP_IN_MANUAL
-namespace Point_set_processing_3 {
-namespace internal {
-namespace Nonlocal_smoothing {
-
-class Stopwatch
-{
-  std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
-public:
-  double lap()
-  {
-    const auto now = std::chrono::steady_clock::now();
-    const double s = std::chrono::duration<double>(now - m_start).count();
-    m_start = now;
-    return s;
-  }
-};
-
-inline std::vector<Index> iota_indices(std::size_t n)
-{
-  std::vector<Index> ids(n);
-  for(std::size_t i = 0; i < n; ++i)
-    ids[i] = Index(i);
-  return ids;
-}
-
-} // namespace Nonlocal_smoothing
-} // namespace internal
-} // namespace Point_set_processing_3
-/// \endcond
 
 /**
    \ingroup PkgNonlocalSmoothingRef

@@ -1,7 +1,7 @@
 // The metrics of support/metrics.h against brute-force computations on small random inputs.
 #include <CGAL/Nonlocal_smoothing/support/metrics.h>
 
-#include "check.h"
+#include "test_support.h"
 
 #include <CGAL/boost/graph/generators.h>
 
@@ -81,23 +81,23 @@ int main()
   {
     const std::vector<Point_3> gt = random_points(sz[0], rng);
     std::vector<Point_3> res = random_points(sz[1], rng);
-    CHECK_CLOSE(NS::chamfer_distance(gt, res), brute_chamfer(gt, res), 1e-12);
-    CHECK_CLOSE(NS::mse10(gt, res), brute_mse10(gt, res), 1e-12);
-    CHECK_CLOSE(NS::mse10_paper(gt, res), brute_mse10_paper(gt, res), 1e-12);
+    NL_CHECK_CLOSE(NS::chamfer_distance(gt, res), brute_chamfer(gt, res), 1e-12);
+    NL_CHECK_CLOSE(NS::mse10(gt, res), brute_mse10(gt, res), 1e-12);
+    NL_CHECK_CLOSE(NS::mse10_paper(gt, res), brute_mse10_paper(gt, res), 1e-12);
     // The two MSE10 are different quantities: they must not coincide by accident.
     if(sz[0] > 10 && sz[1] > 10)
-      CHECK(std::abs(NS::mse10(gt, res) - NS::mse10_paper(gt, res)) > 1e-6);
+      NL_CHECK(std::abs(NS::mse10(gt, res) - NS::mse10_paper(gt, res)) > 1e-6);
   }
 
   // Identical clouds: zero chamfer distance.
   {
     const std::vector<Point_3> p = random_points(100, rng);
-    CHECK(NS::chamfer_distance(p, p) == 0);
+    NL_CHECK(NS::chamfer_distance(p, p) == 0);
     // A known offset: every point moved by 0.001 along x (much smaller than the spacing).
     std::vector<Point_3> q;
     for(const Point_3& x : p)
       q.emplace_back(x.x() + 1e-3, x.y(), x.z());
-    CHECK_CLOSE(NS::chamfer_distance(p, q), 2e-6, 1e-6);
+    NL_CHECK_CLOSE(NS::chamfer_distance(p, q), 2e-6, 1e-6);
   }
 
   // Percentile: nearest rank against a sorted copy.
@@ -111,13 +111,13 @@ int main()
       std::vector<double> s = v;
       std::sort(s.begin(), s.end());
       const std::size_t rank = std::max<std::size_t>(1, std::size_t(std::ceil(0.95 * n)));
-      CHECK(NS::percentile(v, 0.95) == s[rank - 1]);
-      CHECK(NS::percentile(v, 1.0) == s.back());
+      NL_CHECK(NS::percentile(v, 0.95) == s[rank - 1]);
+      NL_CHECK(NS::percentile(v, 1.0) == s.back());
     }
     std::vector<double> v = {4, 1, 3, 2};
-    CHECK(NS::percentile(v, 0.5) == 2);
-    CHECK_THROWS(NS::percentile(std::vector<double>(), 0.5), std::invalid_argument);
-    CHECK_THROWS(NS::percentile(v, 0.), std::invalid_argument);
+    NL_CHECK(NS::percentile(v, 0.5) == 2);
+    NL_CHECK_THROWS_AS(NS::percentile(std::vector<double>(), 0.5), std::invalid_argument);
+    NL_CHECK_THROWS_AS(NS::percentile(v, 0.), std::invalid_argument);
   }
 
   // Point-to-surface against the brute-force minimum over every triangle, on an icosahedron.
@@ -142,34 +142,32 @@ int main()
         best = std::min(best, CGAL::squared_distance(p, t));
       brute.push_back(std::sqrt(best));
     }
-    CHECK(d.size() == q.size());
+    NL_CHECK(d.size() == q.size());
     for(std::size_t i = 0; i < q.size(); ++i)
-      CHECK(std::abs(d[i] - brute[i]) <= 1e-12);
+      NL_CHECK(std::abs(d[i] - brute[i]) <= 1e-12);
     const NS::Surface_distance s = NS::point_to_surface_distance(mesh, q);
     double mean = 0;
     for(double x : brute)
       mean += x;
     mean /= brute.size();
-    CHECK_CLOSE(s.mean, mean, 1e-12);
-    CHECK(std::abs(s.p95 - NS::percentile(brute, 0.95)) <= 1e-12);
-    CHECK(std::abs(s.max - *std::max_element(brute.begin(), brute.end())) <= 1e-12);
-    CHECK(s.mean <= s.p95 && s.p95 <= s.max);
+    NL_CHECK_CLOSE(s.mean, mean, 1e-12);
+    NL_CHECK(std::abs(s.p95 - NS::percentile(brute, 0.95)) <= 1e-12);
+    NL_CHECK(std::abs(s.max - *std::max_element(brute.begin(), brute.end())) <= 1e-12);
+    NL_CHECK(s.mean <= s.p95 && s.p95 <= s.max);
 
     const NS::Scores all = NS::evaluate(q, mesh, q);
-    CHECK(all.chamfer == 0);
-    CHECK_CLOSE(all.to_surface.mean, mean, 1e-12);
+    NL_CHECK(all.chamfer == 0);
+    NL_CHECK_CLOSE(all.to_surface.mean, mean, 1e-12);
   }
 
   // Bad input: clear exceptions.
   {
     const std::vector<Point_3> p = random_points(5, rng), empty;
-    CHECK_THROWS(NS::chamfer_distance(p, empty), std::invalid_argument);
-    CHECK_THROWS(NS::mse10(empty, p), std::invalid_argument);
-    CHECK_THROWS(NS::mse10_paper(p, empty), std::invalid_argument);
-    CHECK_THROWS(NS::point_to_surface_distances(NS::Surface_mesh(), p), std::invalid_argument);
+    NL_CHECK_THROWS_AS(NS::chamfer_distance(p, empty), std::invalid_argument);
+    NL_CHECK_THROWS_AS(NS::mse10(empty, p), std::invalid_argument);
+    NL_CHECK_THROWS_AS(NS::mse10_paper(p, empty), std::invalid_argument);
+    NL_CHECK_THROWS_AS(NS::point_to_surface_distances(NS::Surface_mesh(), p), std::invalid_argument);
   }
 
-  if(check_failures == 0)
-    std::cout << "test_support_metrics: all checks passed" << std::endl;
-  return check_failures == 0 ? 0 : 1;
+  return nonlocal_test_result();
 }

@@ -2,7 +2,7 @@
 #include <CGAL/Nonlocal_smoothing/support/mesh_sampling.h>
 #include <CGAL/Nonlocal_smoothing/support/metrics.h>
 
-#include "check.h"
+#include "test_support.h"
 
 #include <CGAL/boost/graph/generators.h>
 
@@ -29,22 +29,22 @@ int main()
   const std::vector<Point_3> s1 = NS::sample_mesh(mesh, n, 7);
   const std::vector<Point_3> s2 = NS::sample_mesh(mesh, n, 7);
   const std::vector<Point_3> s3 = NS::sample_mesh(mesh, n, 8);
-  CHECK(s1.size() == n);
-  CHECK(s1 == s2);
-  CHECK(s1 != s3);
+  NL_CHECK(s1.size() == n);
+  NL_CHECK(s1 == s2);
+  NL_CHECK(s1 != s3);
   {
     std::size_t first = 0;
     for(const Point_3& p : s1)
     {
-      CHECK(p.z() == 0);
+      NL_CHECK(p.z() == 0);
       if(p.x() < 5)
         ++first;
     }
     // Binomial(n, 1/4): standard deviation ~0.003 of n; 0.02 is > 6 standard deviations.
-    CHECK(std::abs(double(first) / n - 0.25) < 0.02);
+    NL_CHECK(std::abs(double(first) / n - 0.25) < 0.02);
   }
-  CHECK(NS::sample_mesh(mesh, 0, 1).empty());
-  CHECK_THROWS(NS::sample_mesh(NS::Surface_mesh(), 10, 1), std::invalid_argument);
+  NL_CHECK(NS::sample_mesh(mesh, 0, 1).empty());
+  NL_CHECK_THROWS_AS(NS::sample_mesh(NS::Surface_mesh(), 10, 1), std::invalid_argument);
 
   // Normalisation: centroid at the origin, unit bounding-box diagonal, mesh moved with the points.
   {
@@ -60,12 +60,12 @@ int main()
       cy += q.y();
       cz += q.z();
     }
-    CHECK(std::abs(cx / p.size()) < 1e-12 && std::abs(cy / p.size()) < 1e-12 && std::abs(cz / p.size()) < 1e-12);
-    CHECK_CLOSE(NS::bounding_box_diagonal(p), 1., 1e-12);
-    CHECK(NS::point_to_surface_distance(ico, p).max < 1e-12);
-    CHECK(std::sqrt(CGAL::squared_distance(t.to_original(p[10]), original[10])) < 1e-10);
+    NL_CHECK(std::abs(cx / p.size()) < 1e-12 && std::abs(cy / p.size()) < 1e-12 && std::abs(cz / p.size()) < 1e-12);
+    NL_CHECK_CLOSE(NS::bounding_box_diagonal(p), 1., 1e-12);
+    NL_CHECK(NS::point_to_surface_distance(ico, p).max < 1e-12);
+    NL_CHECK(std::sqrt(CGAL::squared_distance(t.to_original(p[10]), original[10])) < 1e-10);
     std::vector<Point_3> same(3, Point_3(1, 1, 1));
-    CHECK_THROWS(NS::normalize(same, ico), std::invalid_argument);
+    NL_CHECK_THROWS_AS(NS::normalize(same, ico), std::invalid_argument);
   }
 
   // Noise: deterministic, zero mean, standard deviation sigma per coordinate.
@@ -76,8 +76,8 @@ int main()
     NS::add_gaussian_noise(a, sigma, 123);
     NS::add_gaussian_noise(b, sigma, 123);
     NS::add_gaussian_noise(c, sigma, 124);
-    CHECK(a == b);
-    CHECK(a != c);
+    NL_CHECK(a == b);
+    NL_CHECK(a != c);
     double sum[3] = {0, 0, 0}, sq[3] = {0, 0, 0};
     std::size_t beyond_3sigma = 0;
     for(const Point_3& p : a)
@@ -95,35 +95,33 @@ int main()
     for(int j = 0; j < 3; ++j)
     {
       // Standard error of the mean is sigma/sqrt(m) ~ 0.006 sigma; of the std ~ 0.004 sigma.
-      CHECK(std::abs(sum[j] / m) < 0.03 * sigma);
-      CHECK(std::abs(std::sqrt(sq[j] / m) / sigma - 1) < 0.02);
+      NL_CHECK(std::abs(sum[j] / m) < 0.03 * sigma);
+      NL_CHECK(std::abs(std::sqrt(sq[j] / m) / sigma - 1) < 0.02);
     }
     // Gaussian tails: 0.27% beyond 3 sigma (a uniform or triangular deviate would give ~0).
-    CHECK(std::abs(double(beyond_3sigma) / (3 * m) - 0.0027) < 0.001);
+    NL_CHECK(std::abs(double(beyond_3sigma) / (3 * m) - 0.0027) < 0.001);
     std::vector<Point_3> z = base;
     NS::add_gaussian_noise(z, 0., 5);
-    CHECK(z == base);
-    CHECK_THROWS(NS::add_gaussian_noise(z, -1., 5), std::invalid_argument);
+    NL_CHECK(z == base);
+    NL_CHECK_THROWS_AS(NS::add_gaussian_noise(z, -1., 5), std::invalid_argument);
   }
 
   // Reading: a clear error on a missing file; a real CGAL mesh if the data set is there.
-  CHECK_THROWS(NS::read_mesh("/nonexistent/mesh.off"), std::runtime_error);
+  NL_CHECK_THROWS_AS(NS::read_mesh("/nonexistent/mesh.off"), std::runtime_error);
   {
     const std::string path = std::string(NONLOCAL_MESH_DIR) + "/fandisk_large.off";
     if(std::ifstream(path).good())
     {
       NS::Surface_mesh fandisk = NS::read_mesh(path);
-      CHECK(CGAL::is_triangle_mesh(fandisk));
-      CHECK(faces(fandisk).size() > 1000);
+      NL_CHECK(CGAL::is_triangle_mesh(fandisk));
+      NL_CHECK(faces(fandisk).size() > 1000);
       const std::vector<Point_3> p = NS::sample_mesh(fandisk, 1000, 0);
-      CHECK(p == NS::sample_mesh(fandisk, 1000, 0));
-      CHECK(NS::point_to_surface_distance(fandisk, p).max < 1e-9 * NS::bounding_box_diagonal(p));
+      NL_CHECK(p == NS::sample_mesh(fandisk, 1000, 0));
+      NL_CHECK(NS::point_to_surface_distance(fandisk, p).max < 1e-9 * NS::bounding_box_diagonal(p));
     }
     else
       std::cout << "note: " << path << " not found, real-mesh checks skipped" << std::endl;
   }
 
-  if(check_failures == 0)
-    std::cout << "test_support_sampling: all checks passed" << std::endl;
-  return check_failures == 0 ? 0 : 1;
+  return nonlocal_test_result();
 }

@@ -5,6 +5,7 @@ enable_testing()
 
 add_executable(test_tool_units test_tool_units.cpp)
 target_link_libraries(test_tool_units PRIVATE nonlocal_smooth_cli)
+target_include_directories(test_tool_units PRIVATE ${PROJECT_SOURCE_DIR}/test) # test_support.h: the checks
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 add_test(NAME tool_units COMMAND sh -c
          "rm -rf '${_work}/units' && mkdir -p '${_work}/units' && exec '$<TARGET_FILE:test_tool_units>' '${_work}/units'")

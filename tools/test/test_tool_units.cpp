@@ -7,6 +7,7 @@
 #include "options.h"
 #include "point_set_io.h"
 #include "progress.h"
+#include "test_support.h"
 
 #include <cmath>
 #include <cstdint>
@@ -24,16 +25,7 @@ namespace T = nonlocal_smooth_tool;
 
 namespace {
 
-int g_failures = 0;
 std::string g_dir;
-
-#define CHECK(cond)                                                                        \
-  do {                                                                                     \
-    if(!(cond)) {                                                                          \
-      ++g_failures;                                                                        \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": CHECK failed: " #cond << std::endl;   \
-    }                                                                                      \
-  } while(0)
 
 std::string path(const std::string& name) { return g_dir + "/" + name; }
 
@@ -170,22 +162,22 @@ void test_ply_round_trip()
     T::Read_info info;
     const T::Point_set back = write_and_read(ps, binary ? "props_binary.ply" : "props_ascii.ply", T::File_format::PLY,
                                              binary, &info);
-    CHECK(info.format == T::File_format::PLY);
-    CHECK(info.ply_binary == binary);
-    CHECK(contains(info.ply_comments, "another one"));
-    CHECK(info.dropped.empty());
-    CHECK(same_points_and_normals(ps, back));
-    CHECK(same_property<std::uint8_t>(ps, back, "red"));
-    CHECK(same_property<std::int32_t>(ps, back, "label"));
-    CHECK(same_property<float>(ps, back, "intensity"));
-    CHECK(same_property<double>(ps, back, "weight"));
-    CHECK(same_property<std::int16_t>(ps, back, "small"));
-    CHECK(same_property<std::uint32_t>(ps, back, "big"));
-    CHECK(same_property<std::int8_t>(ps, back, "tiny"));
-    CHECK(same_property<std::uint16_t>(ps, back, "medium"));
-    CHECK(T::properties_not_storable(back, T::File_format::PLY).empty());
+    NL_CHECK(info.format == T::File_format::PLY);
+    NL_CHECK(info.ply_binary == binary);
+    NL_CHECK(contains(info.ply_comments, "another one"));
+    NL_CHECK(info.dropped.empty());
+    NL_CHECK(same_points_and_normals(ps, back));
+    NL_CHECK(same_property<std::uint8_t>(ps, back, "red"));
+    NL_CHECK(same_property<std::int32_t>(ps, back, "label"));
+    NL_CHECK(same_property<float>(ps, back, "intensity"));
+    NL_CHECK(same_property<double>(ps, back, "weight"));
+    NL_CHECK(same_property<std::int16_t>(ps, back, "small"));
+    NL_CHECK(same_property<std::uint32_t>(ps, back, "big"));
+    NL_CHECK(same_property<std::int8_t>(ps, back, "tiny"));
+    NL_CHECK(same_property<std::uint16_t>(ps, back, "medium"));
+    NL_CHECK(T::properties_not_storable(back, T::File_format::PLY).empty());
     // Text formats cannot hold them: the tool warns about exactly these.
-    CHECK(T::properties_not_storable(back, T::File_format::XYZ).size() == 8);
+    NL_CHECK(T::properties_not_storable(back, T::File_format::XYZ).size() == 8);
   }
 }
 
@@ -199,41 +191,41 @@ void test_ply_inputs()
              "0.5 1.25 -2 10 1 7\n1 2 3 20 0\n-1 0.125 4 30 2 1 2\n3 0 1 2\n");
   T::Point_set ps;
   const T::Read_info info = T::read_point_set_file(path("float.ply"), ps);
-  CHECK(ps.size() == 3);
-  CHECK(ps.point(*ps.begin()) == T::Point_3(0.5, 1.25, -2));
-  CHECK(ps.property_map<std::uint8_t>("red").second);
-  CHECK(info.dropped.size() == 2);
+  NL_CHECK(ps.size() == 3);
+  NL_CHECK(ps.point(*ps.begin()) == T::Point_3(0.5, 1.25, -2));
+  NL_CHECK(ps.property_map<std::uint8_t>("red").second);
+  NL_CHECK(info.dropped.size() == 2);
 
-  CHECK(contains(read_error(path("nonexistent.ply")), "No such file"));
+  NL_CHECK(contains(read_error(path("nonexistent.ply")), "No such file"));
   ::mkdir(path("adir.ply").c_str(), 0755);
-  CHECK(contains(read_error(path("adir.ply")), "is a directory"));
+  NL_CHECK(contains(read_error(path("adir.ply")), "is a directory"));
   write_text(path("empty.ply"), "");
-  CHECK(contains(read_error(path("empty.ply")), "empty"));
+  NL_CHECK(contains(read_error(path("empty.ply")), "empty"));
   write_text(path("nomagic.ply"), "plx\nformat ascii 1.0\nend_header\n");
-  CHECK(contains(read_error(path("nomagic.ply")), "malformed PLY"));
+  NL_CHECK(contains(read_error(path("nomagic.ply")), "malformed PLY"));
   write_text(path("noend.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n");
-  CHECK(contains(read_error(path("noend.ply")), "end_header"));
+  NL_CHECK(contains(read_error(path("noend.ply")), "end_header"));
   write_text(path("noxyz.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n1 2\n");
-  CHECK(contains(read_error(path("noxyz.ply")), "no x, y, z"));
+  NL_CHECK(contains(read_error(path("noxyz.ply")), "no x, y, z"));
   write_text(path("short.ply"), "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                 "property float z\nend_header\n1 2 3\n4 5 6\n");
-  CHECK(contains(read_error(path("short.ply")), "malformed PLY"));
+  NL_CHECK(contains(read_error(path("short.ply")), "malformed PLY"));
   write_text(path("garbage.ply"), "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
                                   "property float z\nend_header\n1 2 3\n4 five 6\n");
-  CHECK(contains(read_error(path("garbage.ply")), "malformed PLY"));
+  NL_CHECK(contains(read_error(path("garbage.ply")), "malformed PLY"));
 
   // Truncated binary file.
   T::Point_set big = make_points(300, false);
   T::write_point_set_file_atomically(path("full.ply"), big, T::File_format::PLY, true, "");
   const std::string full = read_text(path("full.ply"));
   write_text(path("truncated.ply"), full.substr(0, full.size() - 100));
-  CHECK(contains(read_error(path("truncated.ply")), "malformed PLY"));
+  NL_CHECK(contains(read_error(path("truncated.ply")), "malformed PLY"));
 
   // NaN coordinates in a binary file (text files cannot even spell them for CGAL's reader).
   T::Point_set with_nan = make_points(10, false);
   with_nan.point(*(with_nan.begin() + 4)) = T::Point_3(1, std::numeric_limits<double>::quiet_NaN(), 0);
   T::write_point_set_file_atomically(path("nan.ply"), with_nan, T::File_format::PLY, true, "");
-  CHECK(contains(read_error(path("nan.ply")), "vertex 4 has a non-finite coordinate"));
+  NL_CHECK(contains(read_error(path("nan.ply")), "vertex 4 has a non-finite coordinate"));
 }
 
 void test_xyz_and_pwn()
@@ -242,86 +234,86 @@ void test_xyz_and_pwn()
   {
     const std::string ext = f == T::File_format::XYZ ? ".xyz" : ".pwn";
     const T::Point_set plain = make_points(300, false);
-    CHECK(same_points_and_normals(plain, write_and_read(plain, "plain" + ext, f, false)));
+    NL_CHECK(same_points_and_normals(plain, write_and_read(plain, "plain" + ext, f, false)));
     const T::Point_set normals = make_points(300, true);
-    CHECK(same_points_and_normals(normals, write_and_read(normals, "normals" + ext, f, false)));
+    NL_CHECK(same_points_and_normals(normals, write_and_read(normals, "normals" + ext, f, false)));
   }
   // Extra columns after the normal are kept as column_7, column_8, ...
   write_text(path("extra.xyz"), "# a comment\n3\n1 2 3 0 0 1 255 0.5\n4 5 6 0 1 0 128 0.25\n\n7 8 9 1 0 0 0 1e-3\n");
   T::Point_set ps;
   T::read_point_set_file(path("extra.xyz"), ps);
-  CHECK(ps.size() == 3 && ps.has_normal_map());
-  CHECK(ps.property_map<double>("column_7").second && ps.property_map<double>("column_8").second);
-  CHECK(T::properties_not_storable(ps, T::File_format::XYZ).empty());
+  NL_CHECK(ps.size() == 3 && ps.has_normal_map());
+  NL_CHECK(ps.property_map<double>("column_7").second && ps.property_map<double>("column_8").second);
+  NL_CHECK(T::properties_not_storable(ps, T::File_format::XYZ).empty());
   const T::Point_set back = write_and_read(ps, "extra_back.xyz", T::File_format::XYZ, false);
-  CHECK(same_points_and_normals(ps, back));
-  CHECK(same_property<double>(ps, back, "column_7"));
-  CHECK(same_property<double>(ps, back, "column_8"));
+  NL_CHECK(same_points_and_normals(ps, back));
+  NL_CHECK(same_property<double>(ps, back, "column_7"));
+  NL_CHECK(same_property<double>(ps, back, "column_8"));
   // ... and survive a trip through PLY.
   const T::Point_set via_ply = write_and_read(ps, "extra.ply", T::File_format::PLY, true);
-  CHECK(same_property<double>(ps, via_ply, "column_8"));
+  NL_CHECK(same_property<double>(ps, via_ply, "column_8"));
 
   write_text(path("word.xyz"), "1 2 3\n1 two 3\n");
-  CHECK(contains(read_error(path("word.xyz")), "line 2: 'two' is not a number"));
+  NL_CHECK(contains(read_error(path("word.xyz")), "line 2: 'two' is not a number"));
   write_text(path("four.xyz"), "1 2 3 4\n");
-  CHECK(contains(read_error(path("four.xyz")), "4 values"));
+  NL_CHECK(contains(read_error(path("four.xyz")), "4 values"));
   write_text(path("ragged.xyz"), "1 2 3\n1 2 3 0 0 1\n");
-  CHECK(contains(read_error(path("ragged.xyz")), "line 2: 6 values"));
+  NL_CHECK(contains(read_error(path("ragged.xyz")), "line 2: 6 values"));
   write_text(path("nan.xyz"), "1 2 3\nnan 2 3\n");
-  CHECK(contains(read_error(path("nan.xyz")), "line 2: non-finite coordinate 'nan'"));
+  NL_CHECK(contains(read_error(path("nan.xyz")), "line 2: non-finite coordinate 'nan'"));
   write_text(path("inf.pwn"), "1 2 3 0 0 1\n1 -inf 3 0 0 1\n");
-  CHECK(contains(read_error(path("inf.pwn")), "non-finite"));
+  NL_CHECK(contains(read_error(path("inf.pwn")), "non-finite"));
   write_text(path("bin.xyz"), std::string("\x01\x02\x03\x00\xff", 5));
-  CHECK(contains(read_error(path("bin.xyz")), "malformed XYZ"));
+  NL_CHECK(contains(read_error(path("bin.xyz")), "malformed XYZ"));
 }
 
 void test_off()
 {
   const T::Point_set plain = make_points(300, false);
-  CHECK(same_points_and_normals(plain, write_and_read(plain, "plain.off", T::File_format::OFF, false)));
+  NL_CHECK(same_points_and_normals(plain, write_and_read(plain, "plain.off", T::File_format::OFF, false)));
   const T::Point_set normals = make_points(300, true);
-  CHECK(same_points_and_normals(normals, write_and_read(normals, "normals.off", T::File_format::OFF, false)));
-  CHECK(read_text(path("normals.off")).compare(0, 5, "NOFF\n") == 0);
+  NL_CHECK(same_points_and_normals(normals, write_and_read(normals, "normals.off", T::File_format::OFF, false)));
+  NL_CHECK(read_text(path("normals.off")).compare(0, 5, "NOFF\n") == 0);
 
   // Colours (COFF) are kept; faces are reported as dropped; counts may share the signature's line.
   write_text(path("colour.off"), "COFF 3 1 0\n# comment\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 128\n3 0 1 2\n");
   T::Point_set ps;
   const T::Read_info info = T::read_point_set_file(path("colour.off"), ps);
-  CHECK(ps.size() == 3);
-  CHECK(info.dropped.size() == 1);
-  CHECK(T::properties_not_storable(ps, T::File_format::OFF).empty());
+  NL_CHECK(ps.size() == 3);
+  NL_CHECK(info.dropped.size() == 1);
+  NL_CHECK(T::properties_not_storable(ps, T::File_format::OFF).empty());
   const T::Point_set back = write_and_read(ps, "colour_back.off", T::File_format::OFF, false);
-  CHECK(same_property<double>(ps, back, "red") && same_property<double>(ps, back, "alpha"));
-  CHECK(read_text(path("colour_back.off")).compare(0, 5, "COFF\n") == 0);
+  NL_CHECK(same_property<double>(ps, back, "red") && same_property<double>(ps, back, "alpha"));
+  NL_CHECK(read_text(path("colour_back.off")).compare(0, 5, "COFF\n") == 0);
 
   write_text(path("cn.off"), "CNOFF\n2 0 0\n0 0 0 0 0 1 1 2 3\n1 0 0 0 1 0 4 5 6\n");
   T::Point_set cn;
   T::read_point_set_file(path("cn.off"), cn);
-  CHECK(cn.has_normal_map() && cn.property_map<double>("blue").second);
-  CHECK(same_property<double>(cn, write_and_read(cn, "cn_back.off", T::File_format::OFF, false), "blue"));
+  NL_CHECK(cn.has_normal_map() && cn.property_map<double>("blue").second);
+  NL_CHECK(same_property<double>(cn, write_and_read(cn, "cn_back.off", T::File_format::OFF, false), "blue"));
 
   write_text(path("sig.off"), "OFFX\n1 0 0\n0 0 0\n");
-  CHECK(contains(read_error(path("sig.off")), "malformed OFF"));
+  NL_CHECK(contains(read_error(path("sig.off")), "malformed OFF"));
   write_text(path("4d.off"), "4OFF\n1 0 0\n0 0 0 0\n");
-  CHECK(contains(read_error(path("4d.off")), "unsupported OFF variant"));
+  NL_CHECK(contains(read_error(path("4d.off")), "unsupported OFF variant"));
   write_text(path("few.off"), "OFF\n3 0 0\n0 0 0\n1 1 1\n");
-  CHECK(contains(read_error(path("few.off")), "announces 3 vertices, the file has 2"));
+  NL_CHECK(contains(read_error(path("few.off")), "announces 3 vertices, the file has 2"));
   write_text(path("counts.off"), "OFF\nthree 0 0\n");
-  CHECK(contains(read_error(path("counts.off")), "not a count"));
+  NL_CHECK(contains(read_error(path("counts.off")), "not a count"));
   write_text(path("nan.off"), "OFF\n2 0 0\n0 0 0\n0 nan 0\n");
-  CHECK(contains(read_error(path("nan.off")), "non-finite"));
+  NL_CHECK(contains(read_error(path("nan.off")), "non-finite"));
 }
 
 void test_extension()
 {
-  CHECK(T::format_from_path("a/b.PLY") == T::File_format::PLY);
-  CHECK(T::format_from_path("x.Xyz") == T::File_format::XYZ);
-  CHECK(T::format_from_path("x.pwn") == T::File_format::PWN);
-  CHECK(T::format_from_path("x.off") == T::File_format::OFF);
-  CHECK(!T::format_from_path("x.obj"));
-  CHECK(!T::format_from_path("dir.ply/x"));
+  NL_CHECK(T::format_from_path("a/b.PLY") == T::File_format::PLY);
+  NL_CHECK(T::format_from_path("x.Xyz") == T::File_format::XYZ);
+  NL_CHECK(T::format_from_path("x.pwn") == T::File_format::PWN);
+  NL_CHECK(T::format_from_path("x.off") == T::File_format::OFF);
+  NL_CHECK(!T::format_from_path("x.obj"));
+  NL_CHECK(!T::format_from_path("dir.ply/x"));
   write_text(path("points.txt"), "1 2 3\n");
-  CHECK(contains(read_error(path("points.txt")), "unsupported extension"));
+  NL_CHECK(contains(read_error(path("points.txt")), "unsupported extension"));
 }
 
 void test_atomic_write()
@@ -335,32 +327,32 @@ void test_atomic_write()
   bool thrown = false;
   try { T::write_point_set_file_atomically(d + "/target.xyz", ps, T::File_format::XYZ, false, ""); }
   catch(const T::Io_error&) { thrown = true; }
-  CHECK(thrown);
-  CHECK(list_dir(d).size() == 1);
+  NL_CHECK(thrown);
+  NL_CHECK(list_dir(d).size() == 1);
 
   // Missing directory.
   thrown = false;
   try { T::write_point_set_file_atomically(d + "/missing/out.xyz", ps, T::File_format::XYZ, false, ""); }
   catch(const T::Io_error&) { thrown = true; }
-  CHECK(thrown);
+  NL_CHECK(thrown);
 
   // Cancelled after writing: the old file keeps its content, no temporary file stays.
   write_text(d + "/old.ply", "precious");
   thrown = false;
   try { T::write_point_set_file_atomically(d + "/old.ply", ps, T::File_format::PLY, true, "", [] { return true; }); }
   catch(const T::Write_cancelled&) { thrown = true; }
-  CHECK(thrown);
-  CHECK(read_text(d + "/old.ply") == "precious");
-  CHECK(list_dir(d).size() == 2);
-  CHECK(T::temporary_file_being_written()[0] == '\0');
+  NL_CHECK(thrown);
+  NL_CHECK(read_text(d + "/old.ply") == "precious");
+  NL_CHECK(list_dir(d).size() == 2);
+  NL_CHECK(T::temporary_file_being_written()[0] == '\0');
 
   // Success replaces the file and keeps its permissions.
   ::chmod((d + "/old.ply").c_str(), 0640);
   T::write_point_set_file_atomically(d + "/old.ply", ps, T::File_format::PLY, true, "");
   struct stat st;
-  CHECK(::stat((d + "/old.ply").c_str(), &st) == 0 && (st.st_mode & 0777) == 0640);
-  CHECK(read_text(d + "/old.ply").compare(0, 4, "ply\n") == 0);
-  CHECK(list_dir(d).size() == 2);
+  NL_CHECK(::stat((d + "/old.ply").c_str(), &st) == 0 && (st.st_mode & 0777) == 0640);
+  NL_CHECK(read_text(d + "/old.ply").compare(0, 4, "ply\n") == 0);
+  NL_CHECK(list_dir(d).size() == 2);
 }
 
 std::string usage_error(const std::vector<std::string>& args)
@@ -379,44 +371,44 @@ std::string usage_error(const std::vector<std::string>& args)
 void test_options()
 {
   T::Options o = T::parse_options({"in.ply", "out.ply"});
-  CHECK(o.input == "in.ply" && o.output == "out.ply" && !o.neighbors && !o.threshold && !o.variant);
+  NL_CHECK(o.input == "in.ply" && o.output == "out.ply" && !o.neighbors && !o.threshold && !o.variant);
   o = T::parse_options({"-k", "30", "--theta=0.05", "in.xyz", "--iterations", "2", "--scheme", "2", "out.off",
                         "--max-similar", "100", "--threads", "2", "--variant", "paper", "--ascii", "--force", "-q",
                         "--radius", "0.5", "--descriptor", "height-rings", "--frame", "mst", "--update", "normal-height"});
-  CHECK(o.neighbors == std::size_t(30) && o.threshold == 0.05 && o.iterations == 2u && o.scheme == 2);
-  CHECK(o.max_similar == std::size_t(100) && o.threads == 2u && o.variant == std::string("paper"));
-  CHECK(o.ply_encoding == T::Ply_encoding::ASCII && o.force && o.quiet && o.radius == 0.5);
-  CHECK(o.descriptor == std::string("height-rings") && o.frame == std::string("mst") && o.update == std::string("normal-height"));
+  NL_CHECK(o.neighbors == std::size_t(30) && o.threshold == 0.05 && o.iterations == 2u && o.scheme == 2);
+  NL_CHECK(o.max_similar == std::size_t(100) && o.threads == 2u && o.variant == std::string("paper"));
+  NL_CHECK(o.ply_encoding == T::Ply_encoding::ASCII && o.force && o.quiet && o.radius == 0.5);
+  NL_CHECK(o.descriptor == std::string("height-rings") && o.frame == std::string("mst") && o.update == std::string("normal-height"));
   o = T::parse_options({"--in-place", "in.ply"});
-  CHECK(o.in_place && o.output == "in.ply");
-  CHECK(T::parse_options({"--help"}).help && T::parse_options({"-V"}).version);
-  CHECK(T::parse_options({"--", "-odd.ply", "out.ply"}).input == "-odd.ply");
+  NL_CHECK(o.in_place && o.output == "in.ply");
+  NL_CHECK(T::parse_options({"--help"}).help && T::parse_options({"-V"}).version);
+  NL_CHECK(T::parse_options({"--", "-odd.ply", "out.ply"}).input == "-odd.ply");
 
-  CHECK(contains(usage_error({}), "missing INPUT"));
-  CHECK(contains(usage_error({"in.ply"}), "missing OUTPUT"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "c.ply"}), "too many"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--bogus"}), "unknown option '--bogus'"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "-k"}), "-k: missing value"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "abc"}), "-k: expected an integer"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "-5"}), "expected an integer"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "2"}), "expected an integer in [3,"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "99999999999999999999999"}), "expected an integer"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--theta", "0"}), "--theta: expected a number > 0"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--theta", "nan"}), "expected a number"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--theta", "0.1x"}), "expected a number"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--threshold=-1"}), "--threshold: expected a number > 0"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--radius", "-1"}), "--radius: expected a number >= 0"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--iterations", "0"}), "--iterations: expected an integer in [1, 100]"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--scheme", "3"}), "--scheme"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--variant", "best"}), "one of paper|improved|default"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--descriptor-frame", "z"}), "one of principal-axes|input-axes"));
-  CHECK(T::parse_options({"a.ply", "b.ply", "--descriptor-frame=input-axes"}).descriptor_frame == std::string("input-axes"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--threads", "0"}), "--threads"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--threads", "2", "--sequential"}), "exclude"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--binary", "--ascii"}), "exclude"));
-  CHECK(contains(usage_error({"a.ply", "--in-place", "--force"}), "exclude"));
-  CHECK(contains(usage_error({"a.ply", "b.ply", "--force=yes"}), "takes no value"));
-  CHECK(contains(T::usage_text(), "--neighbors") && contains(T::version_text(), "nonlocal_smooth"));
+  NL_CHECK(contains(usage_error({}), "missing INPUT"));
+  NL_CHECK(contains(usage_error({"in.ply"}), "missing OUTPUT"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "c.ply"}), "too many"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--bogus"}), "unknown option '--bogus'"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-k"}), "-k: missing value"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "abc"}), "-k: expected an integer"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "-5"}), "expected an integer"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "2"}), "expected an integer in [3,"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "99999999999999999999999"}), "expected an integer"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--theta", "0"}), "--theta: expected a number > 0"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--theta", "nan"}), "expected a number"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--theta", "0.1x"}), "expected a number"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--threshold=-1"}), "--threshold: expected a number > 0"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--radius", "-1"}), "--radius: expected a number >= 0"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--iterations", "0"}), "--iterations: expected an integer in [1, 100]"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--scheme", "3"}), "--scheme"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--variant", "best"}), "one of paper|improved|default"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--descriptor-frame", "z"}), "one of principal-axes|input-axes"));
+  NL_CHECK(T::parse_options({"a.ply", "b.ply", "--descriptor-frame=input-axes"}).descriptor_frame == std::string("input-axes"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--threads", "0"}), "--threads"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--threads", "2", "--sequential"}), "exclude"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--binary", "--ascii"}), "exclude"));
+  NL_CHECK(contains(usage_error({"a.ply", "--in-place", "--force"}), "exclude"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--force=yes"}), "takes no value"));
+  NL_CHECK(contains(T::usage_text(), "--neighbors") && contains(T::version_text(), "nonlocal_smooth"));
 }
 
 void test_progress()
@@ -430,15 +422,15 @@ void test_progress()
     p.end();
   }
   const std::string s = os.str();
-  CHECK(s.compare(0, 14, "smoothing 10%\n") == 0);
+  NL_CHECK(s.compare(0, 14, "smoothing 10%\n") == 0);
   for(int pc = 10; pc <= 90; pc += 10)
-    CHECK(contains(s, "smoothing " + std::to_string(pc) + "%\n"));
-  CHECK(contains(s, "smoothing done, "));
-  CHECK(s.find('\r') == std::string::npos);
+    NL_CHECK(contains(s, "smoothing " + std::to_string(pc) + "%\n"));
+  NL_CHECK(contains(s, "smoothing done, "));
+  NL_CHECK(s.find('\r') == std::string::npos);
   std::size_t lines = 0;
   for(char c : s)
     lines += c == '\n';
-  CHECK(lines == 10);
+  NL_CHECK(lines == 10);
 
   // No percentage, no line: errors are then the only output of a non-terminal run.
   std::ostringstream silent;
@@ -448,7 +440,7 @@ void test_progress()
     p.end();
     p.begin("writing");
   }
-  CHECK(silent.str().empty());
+  NL_CHECK(silent.str().empty());
 
   std::ostringstream tty;
   {
@@ -458,12 +450,12 @@ void test_progress()
     p.update(0.5);     // same percentage: not redrawn
     p.end(false);
   }
-  CHECK(contains(tty.str(), "\rsmoothing  [###############...............]  50%"));
-  CHECK(contains(tty.str(), "interrupted"));
+  NL_CHECK(contains(tty.str(), "\rsmoothing  [###############...............]  50%"));
+  NL_CHECK(contains(tty.str(), "interrupted"));
   std::size_t redraws = 0;
   for(char c : tty.str())
     redraws += c == '\r';
-  CHECK(redraws == 2);
+  NL_CHECK(redraws == 2);
 
   std::ostringstream quiet;
   {
@@ -472,7 +464,7 @@ void test_progress()
     p.update(0.5);
     p.end();
   }
-  CHECK(quiet.str().empty());
+  NL_CHECK(quiet.str().empty());
 }
 
 } // namespace
@@ -494,9 +486,5 @@ int main(int argc, char** argv)
   test_atomic_write();
   test_options();
   test_progress();
-  if(g_failures)
-    std::cerr << g_failures << " check(s) failed" << std::endl;
-  else
-    std::cout << "all checks passed" << std::endl;
-  return g_failures ? 1 : 0;
+  return nonlocal_test_result();
 }

@@ -165,9 +165,7 @@ std::vector<Height_fit> compute_height_fits(const std::vector<Eigen::Vector3d>& 
                                             const std::vector<Oriented_frame>& frames)
 {
   std::vector<Height_fit> fits(points.size());
-  std::vector<Index> ids(points.size());
-  for(std::size_t i = 0; i < ids.size(); ++i)
-    ids[i] = Index(i);
+  const std::vector<Index> ids = iota_indices(points.size());
   // A first pass for the conditioning scale, then the fits: the scale only changes rounding.
   CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
   {
@@ -195,9 +193,7 @@ compute_height_ring_descriptors(const std::vector<Eigen::Vector3d>& points, cons
 {
   std::vector<Height_ring_descriptor> d(points.size());
   counts.assign(points.size(), Height_ring_descriptor());
-  std::vector<Index> ids(points.size());
-  for(std::size_t i = 0; i < ids.size(); ++i)
-    ids[i] = Index(i);
+  const std::vector<Index> ids = iota_indices(points.size());
   CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
   {
     d[i] = height_ring_descriptor(points, patches.begin(i), patches.end(i), i, frames[i], r0, layout, counts[i]);

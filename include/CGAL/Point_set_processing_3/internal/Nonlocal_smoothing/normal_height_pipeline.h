@@ -10,11 +10,11 @@
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normal_noise_estimation.h>
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/oriented_frames.h>
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/stopwatch.h>
 
 #include <CGAL/for_each.h>
 
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -43,24 +43,15 @@ bool normal_height_iteration(const std::vector<Eigen::Vector3d>& positions, unsi
                              CGAL::Nonlocal_smoothing::Stage_times& times,
                              const Normal_height_parameters& user = Normal_height_parameters())
 {
-  typedef std::chrono::steady_clock Clock;
-  auto lap = [](Clock::time_point& t) {
-    const Clock::time_point now = Clock::now();
-    const double s = std::chrono::duration<double>(now - t).count();
-    t = now;
-    return s;
-  };
-  Clock::time_point t = Clock::now();
+  Stopwatch watch;
   const std::size_t n = positions.size();
-  std::vector<Index> ids(n);
-  for(std::size_t i = 0; i < n; ++i)
-    ids[i] = Index(i);
+  const std::vector<Index> ids = iota_indices(n);
 
   const Patches patches = compute_patches<ConcurrencyTag>(positions, k, radius);
   const Patches window = compute_patches<ConcurrencyTag>(positions,
                                                          (unsigned int)(std::min<std::size_t>(n, std::size_t(normal_height_window_factor) * k)),
                                                          0.);
-  times.neighbors = lap(t);
+  times.neighbors = watch.lap();
 
   std::vector<Oriented_frame> frames = compute_pca_frames<ConcurrencyTag>(positions, patches);
   mst_orient_frames(positions, patches, frames);
@@ -68,7 +59,7 @@ bool normal_height_iteration(const std::vector<Eigen::Vector3d>& positions, unsi
   bool go = true;
   for(std::size_t i = 0; i < n && go; ++i)
     go = advance();
-  times.frames = lap(t);
+  times.frames = watch.lap();
   if(!go)
     return false;
 
@@ -80,7 +71,7 @@ bool normal_height_iteration(const std::vector<Eigen::Vector3d>& positions, unsi
   normalize_descriptors(descriptors, counts, sigma);
   for(std::size_t i = 0; i < n && go; ++i)
     go = advance();
-  times.descriptors = lap(t);
+  times.descriptors = watch.lap();
   if(!go)
     return false;
 
@@ -109,7 +100,7 @@ bool normal_height_iteration(const std::vector<Eigen::Vector3d>& positions, unsi
     peer_count[i] = std::size_t(std::lround(r.effective_peers));
     return true;
   });
-  times.update = lap(t);
+  times.update = watch.lap();
   return !stopped;
 }
 

@@ -4,6 +4,9 @@
 #ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMALIZED_FRAME_H
 #define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMALIZED_FRAME_H
 
+#include <CGAL/number_utils.h>
+#include <CGAL/property_map.h>
+
 #include <Eigen/Core>
 
 #include <cmath>

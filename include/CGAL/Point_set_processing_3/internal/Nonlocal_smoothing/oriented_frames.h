@@ -61,9 +61,7 @@ template <typename ConcurrencyTag>
 std::vector<Oriented_frame> compute_pca_frames(const std::vector<Eigen::Vector3d>& points, const Patches& patches)
 {
   std::vector<Oriented_frame> frames(points.size());
-  std::vector<Index> ids(points.size());
-  for(std::size_t i = 0; i < ids.size(); ++i)
-    ids[i] = Index(i);
+  const std::vector<Index> ids = iota_indices(points.size());
   CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
   {
     frames[i] = pca_frame(points, patches.begin(i), patches.end(i));

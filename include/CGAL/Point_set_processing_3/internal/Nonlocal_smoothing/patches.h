@@ -4,6 +4,7 @@
 #ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_PATCHES_H
 #define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_PATCHES_H
 
+#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/indices.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/property_map.h>
 #include <CGAL/Point_set_processing_3/internal/Neighbor_query.h>
@@ -20,8 +21,6 @@ namespace CGAL {
 namespace Point_set_processing_3 {
 namespace internal {
 namespace Nonlocal_smoothing {
-
-typedef std::uint32_t Index;
 
 // The local patch of every point: the indices of its K nearest neighbours, the point itself first
 // (the paper's M includes the central point). Rows have a fixed stride K; with a neighbourhood
@@ -58,9 +57,7 @@ Patches compute_patches(const std::vector<Eigen::Vector3d>& points, unsigned int
   patches.indices.assign(points.size() * k, 0);
   patches.sizes.assign(points.size(), 0);
 
-  std::vector<Index> ids(points.size());
-  for(std::size_t i = 0; i < ids.size(); ++i)
-    ids[i] = Index(i);
+  const std::vector<Index> ids = iota_indices(points.size());
 
   CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
   {

@@ -28,9 +28,7 @@ compute_rpca_descriptors(const std::vector<Eigen::Vector3d>& points, const Patch
                          const RpcaTraits& rpca, bool principal_axes, const OnDone& on_done)
 {
   std::vector<Rpca_descriptor> descriptors(points.size());
-  std::vector<Index> ids(points.size());
-  for(std::size_t i = 0; i < ids.size(); ++i)
-    ids[i] = Index(i);
+  const std::vector<Index> ids = iota_indices(points.size());
   CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
   {
     if(!on_done())
