@@ -178,14 +178,22 @@ void print_summary(std::ostream& os, const T::Options& o, const T::Smoothing_set
   os << std::setprecision(4);
   os << "nonlocal_smooth: " << o.input << " -> " << o.output << "\n"
      << "  points                 " << st.number_of_points << "\n"
-     << "  parameters             K = " << st.number_of_neighbors << ", theta = " << st.similarity_threshold
-     << ", iterations = " << st.iterations_done << ", scheme = "
-     << (s.scheme == NL::Iteration_scheme::REUSE_FIRST_SEARCH ? 2 : 1);
+     << "  parameters             K = " << st.number_of_neighbors;
+  // theta, the scheme and the cap belong to the paper's update rule; the other variant ignores them,
+  // so they are reported only where they act (and flagged when given to no effect).
+  const bool paper_rule = (s.variant ? s.variant->update : NL::default_update_rule) == NL::Update_rule::CANONICAL_MEAN;
+  if(paper_rule)
+    os << ", theta = " << st.similarity_threshold;
+  os << ", iterations = " << st.iterations_done;
+  if(paper_rule)
+    os << ", scheme = " << (s.scheme == NL::Iteration_scheme::REUSE_FIRST_SEARCH ? 2 : 1);
   if(s.radius && *s.radius > 0)
     os << ", radius = " << *s.radius;
-  if(s.max_similar && *s.max_similar > 0)
+  if(paper_rule && s.max_similar && *s.max_similar > 0)
     os << ", max similar = " << *s.max_similar;
   os << ", variant = " << variant_name(s) << ", " << threads.str() << "\n";
+  if(!paper_rule && (s.threshold || s.scheme || s.max_similar))
+    os << "  note                   --theta, --scheme and --max-similar apply to the paper's variant only; unused\n";
   os << std::fixed << std::setprecision(3)
      << "  time (s)               read " << read_seconds << ", neighbors " << t.neighbors << ", descriptors "
      << t.descriptors << ", frames " << t.frames << ", search index " << t.search_index << ", update " << t.update

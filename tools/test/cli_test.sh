@@ -251,11 +251,16 @@ interrupt)
   no_temp_files
   ;;
 summary)
-  run "${SMALL[@]}" --iterations 2 --scheme 2 in.xyz out.xyz; expect_rc 0
+  run "${SMALL[@]}" --variant paper --iterations 2 --scheme 2 in.xyz out.xyz; expect_rc 0
   for s in "points                 300" "K = 10, theta = 0.05, iterations = 2, scheme = 2" "time (s)" \
            "mean similar patches" "(iteration 2" "mean displacement"; do
     echo "$OUT" | grep -qF "$s" || fail "summary lacks '$s': $OUT"
   done
+  # The default variant has no threshold or scheme: not reported as if used, and flagged when given.
+  run "${SMALL[@]}" --iterations 2 --scheme 2 in.xyz default.xyz; expect_rc 0
+  echo "$OUT" | grep -qF "K = 10, iterations = 2, variant = library default" || fail "default summary: $OUT"
+  echo "$OUT" | grep -q "theta = " && fail "theta reported for the default variant: $OUT"
+  echo "$OUT" | grep -q "apply to the paper's variant only; unused" || fail "unused options not flagged: $OUT"
   # stderr is not a terminal here: plain progress lines, no carriage returns.
   expect_err "^smoothing [0-9]*0%$"
   expect_err "^smoothing done, "
@@ -271,7 +276,7 @@ variants)
   echo "$OUT" | grep -q "variant = rpca / octant-flips / canonical-mean / principal-axes" || fail "override not reported: $OUT"
   run "${SMALL[@]}" in.xyz default.xyz; expect_rc 0
   echo "$OUT" | grep -q "variant = library default" || fail "default variant not reported"
-  run "${SMALL[@]}" --max-similar 5 --radius 0.5 in.xyz capped.xyz; expect_rc 0
+  run "${SMALL[@]}" --variant paper --max-similar 5 --radius 0.5 in.xyz capped.xyz; expect_rc 0
   echo "$OUT" | grep -q "max similar = 5" || fail "cap not reported"
   ;;
 threads)
