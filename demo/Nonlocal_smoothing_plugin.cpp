@@ -210,11 +210,15 @@ bool Polyhedron_demo_nonlocal_smoothing_plugin::smooth(Scene_points_with_normal_
   std::cerr << "Non-local position smoothing of " << item->name().toStdString()
             << " (" << std::distance(points->all_or_selection_if_not_empty().begin(),
                                      points->all_or_selection_if_not_empty().end())
-            << " points) with K = " << settings.number_of_neighbors
-            << ", theta = " << settings.similarity_threshold
-            << ", " << settings.number_of_iterations << " iteration(s), scheme "
-            << int(settings.scheme) << ", at most "
-            << settings.maximum_similar_patches << " similar patches (0: no cap)... " << std::endl;
+            << " points) with K = " << settings.number_of_neighbors << ", "
+            << settings.number_of_iterations << " iteration(s), ";
+  // The threshold, the scheme and the cap act on the paper's update rule only.
+  if(settings.paper)
+    std::cerr << "the paper's variant, theta = " << settings.similarity_threshold << ", scheme "
+              << int(settings.scheme) << ", at most " << settings.maximum_similar_patches
+              << " similar patches (0: no cap)... " << std::endl;
+  else
+    std::cerr << "the default variant... " << std::endl;
 
   // The demo has no undo stack: the in-place plugins (jet, bilateral) can only be
   // undone by File > Reload Item. A hidden clone is a cheaper and safer way back.
@@ -262,8 +266,10 @@ bool Polyhedron_demo_nonlocal_smoothing_plugin::smooth(Scene_points_with_normal_
   std::ostringstream report;
   report << "Non-local smoothing: " << stats.iterations_done << " iteration(s) on "
          << stats.number_of_points << " points in " << timer.time() << " s, K = "
-         << stats.number_of_neighbors << ", theta = " << stats.similarity_threshold
-         << ", mean displacement " << stats.mean_displacement
+         << stats.number_of_neighbors;
+  if(settings.paper)
+    report << ", paper's variant, theta = " << stats.similarity_threshold;
+  report << ", mean displacement " << stats.mean_displacement
          << " (bbox diagonal " << stats.bounding_box_diagonal << ")";
   if(!stats.iterations.empty())
     report << ", mean similar patches " << stats.iterations.front().mean_similar_patches;
