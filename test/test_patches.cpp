@@ -1,5 +1,6 @@
 // Stage 1: k-nearest-neighbour patches through CGAL's KD-tree equal a brute-force scan; the central
-// point comes first, also with duplicate points; the radius variant keeps to its ball.
+// point comes first, also with duplicate points; the radius variant keeps to its ball; the leading
+// points of a wider patch are the narrower patch.
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
 #include "test_support.h"
 
@@ -69,6 +70,24 @@ int main()
     if(inside >= 3)
       for(const NL::Index* j = rp.begin(i); j != rp.end(i); ++j)
         NL_CHECK((pts[*j] - pts[i]).norm() <= radius);
+  }
+
+  // The leading k points of a wider patch are the k-nearest patch, in the same order (the improved
+  // variant takes its patches from its peer window this way); also on the duplicated cloud, where
+  // the order among twins must not change which points a patch holds.
+  const NL::Patches wide = NL::compute_patches<CGAL::Sequential_tag>(pts, 5 * k, 0.);
+  const NL::Patches lead = NL::leading_patches(wide, k);
+  NL_CHECK(lead.stride == k && lead.indices == patches.indices && lead.sizes == patches.sizes);
+  const NL::Patches dup_lead = NL::leading_patches(NL::compute_patches<CGAL::Sequential_tag>(dup, 40, 0.), 8);
+  for(std::size_t i = 0; i < dup.size(); ++i)
+  {
+    NL_CHECK(dup_lead.sizes[i] == 8 && dup_lead.begin(i)[0] == i);
+    std::vector<NL::Index> a(dup_lead.begin(i), dup_lead.end(i)), b(dp.begin(i), dp.end(i));
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    // The 5 twins of i are its nearest points; the other 3 are one of the nearest other groups.
+    NL_CHECK(std::count_if(a.begin(), a.end(), [&](NL::Index j) { return dup[j] == dup[i]; }) == 5);
+    NL_CHECK(std::count_if(b.begin(), b.end(), [&](NL::Index j) { return dup[j] == dup[i]; }) == 5);
   }
 
   // Centred patch: mean of the patch, columns centred, central point first.

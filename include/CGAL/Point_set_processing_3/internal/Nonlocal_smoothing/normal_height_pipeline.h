@@ -47,10 +47,12 @@ bool normal_height_iteration(const std::vector<Eigen::Vector3d>& positions, unsi
   const std::size_t n = positions.size();
   const std::vector<Index> ids = iota_indices(n);
 
-  const Patches patches = compute_patches<ConcurrencyTag>(positions, k, radius);
-  const Patches window = compute_patches<ConcurrencyTag>(positions,
-                                                         (unsigned int)(std::min<std::size_t>(n, std::size_t(normal_height_window_factor) * k)),
-                                                         0.);
+  const unsigned int window_size =
+    (unsigned int)(std::min<std::size_t>(n, std::size_t(normal_height_window_factor) * k));
+  const Patches window = compute_patches<ConcurrencyTag>(positions, window_size, 0.);
+  // Without a radius the patches are the window's nearest points: one KD-tree query per point.
+  const Patches patches = (radius == 0. && k <= window_size) ? leading_patches(window, k)
+                                                             : compute_patches<ConcurrencyTag>(positions, k, radius);
   times.neighbors = watch.lap();
 
   std::vector<Oriented_frame> frames = compute_pca_frames<ConcurrencyTag>(positions, patches);

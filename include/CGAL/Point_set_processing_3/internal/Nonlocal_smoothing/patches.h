@@ -6,6 +6,7 @@
 
 #include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/indices.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/assertions.h>
 #include <CGAL/property_map.h>
 #include <CGAL/Point_set_processing_3/internal/Neighbor_query.h>
 #include <CGAL/for_each.h>
@@ -90,6 +91,25 @@ Patches compute_patches(const std::vector<Eigen::Vector3d>& points, unsigned int
     patches.sizes[i] = n;
     return true;
   });
+  return patches;
+}
+
+// The first `k` points of every row of `wider`, a result of compute_patches() with radius 0 and a
+// stride of at least k: the KD-tree reports neighbours by increasing distance, so these are the
+// k-nearest patches, without a second query.
+inline Patches leading_patches(const Patches& wider, unsigned int k)
+{
+  CGAL_precondition(k <= wider.stride);
+  Patches patches;
+  patches.stride = k;
+  patches.indices.resize(wider.size() * k);
+  patches.sizes.resize(wider.size());
+  for(std::size_t i = 0; i < wider.size(); ++i)
+  {
+    const Index n = (std::min)(Index(k), wider.sizes[i]);
+    std::copy(wider.begin(i), wider.begin(i) + n, patches.indices.begin() + i * k);
+    patches.sizes[i] = n;
+  }
   return patches;
 }
 
