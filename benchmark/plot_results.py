@@ -80,7 +80,7 @@ def plot_error_vs_noise(rows, out):
     for j, model in enumerate(models):
         for i, (key, label) in enumerate(metrics):
             ax = axes[i][j]
-            for k, m in enumerate(methods):
+            for m in methods:
                 pts = sorted((r["noise"] * 100, r[key]) for r in rows
                              if r["model"] == model and r["method"] == m and not r["skipped"])
                 if pts:
@@ -106,7 +106,7 @@ def plot_time_vs_n(rows, out):
     fig, axes = plt.subplots(1, 2, figsize=(13, 5))
     for ax, key, label in ((axes[0], "seconds", "wall seconds (2 threads)"),
                            (axes[1], "peak_rss_mb", "peak RSS of the process (MiB)")):
-        for k, m in enumerate(methods):
+        for m in methods:
             if family[m] == "noisy":
                 continue
             pts = sorted((r["n"], r[key]) for r in rows if r["method"] == m and not r["skipped"])
