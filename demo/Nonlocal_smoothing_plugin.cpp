@@ -1,5 +1,5 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // Polyhedron demo plugin: Operations > Point Set Processing > Non-local position smoothing.
 // Written in the style of the demo's Point_set_bilateral_smoothing_plugin.cpp.

@@ -1,13 +1,13 @@
 // Stage 4: canonical frames and the paper's 8-flip octant test. The fast sigma (stored signed axes,
 // 64 dot products) equals a literal flip-split-PCA per pair; a patch and a rotated, reflected copy
 // are aligned back onto each other; degenerate patches give finite frames.
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/canonical_alignment.h>
+#include <CGAL/Nonlocal_smoothing/internal/canonical_alignment.h>
 #include "test_support.h"
 
 #include <Eigen/Geometry>
 #include <random>
 
-namespace NL = CGAL::Point_set_processing_3::internal::Nonlocal_smoothing;
+namespace NL = CGAL::Nonlocal_smoothing::internal;
 typedef Eigen::Matrix<double, 3, Eigen::Dynamic> Matrix;
 
 static Matrix random_patch(std::mt19937& rng, int k)

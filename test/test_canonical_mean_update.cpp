@@ -1,12 +1,12 @@
 // Stage 5: the paper's position update p_new = mean_i + F_i^T mean_j S_fj F_j (p_j - mean_j),
 // checked on hand-computable cases.
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/canonical_mean_update.h>
+#include <CGAL/Nonlocal_smoothing/internal/canonical_mean_update.h>
 #include "test_support.h"
 
 #include <Eigen/Geometry>
 #include <random>
 
-namespace NL = CGAL::Point_set_processing_3::internal::Nonlocal_smoothing;
+namespace NL = CGAL::Nonlocal_smoothing::internal;
 typedef Eigen::Matrix<double, 3, Eigen::Dynamic> Matrix;
 
 int main()

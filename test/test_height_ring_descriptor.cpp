@@ -1,14 +1,14 @@
 // Height fit and ring descriptor on hand-computable patches: an exact quadric is fitted exactly,
 // a hand-built ring gives known ring means and harmonics, the descriptor does not depend on the
 // tangent axes' rotation about the normal and changes sign with the shape (convex vs concave).
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/height_ring_descriptor.h>
+#include <CGAL/Nonlocal_smoothing/internal/height_ring_descriptor.h>
 
 #include "test_support.h"
 
 #include <cmath>
 #include <vector>
 
-namespace NL = CGAL::Point_set_processing_3::internal::Nonlocal_smoothing;
+namespace NL = CGAL::Nonlocal_smoothing::internal;
 
 // A patch over the z=0 plane: the centre at the origin, then points on circles.
 static std::vector<Eigen::Vector3d> paraboloid(double kappa, double rotation)

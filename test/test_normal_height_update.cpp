@@ -1,14 +1,14 @@
 // The normal-height update against a brute-force evaluation of its formula, and its invariants:
 // points on an exact quadric do not move, flipping a normal does not change the result, the own
 // patch is excluded from the peers, and the shrinkage drops insignificant corrections.
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normal_height_update.h>
+#include <CGAL/Nonlocal_smoothing/internal/normal_height_update.h>
 
 #include "test_support.h"
 
 #include <cmath>
 #include <vector>
 
-namespace NL = CGAL::Point_set_processing_3::internal::Nonlocal_smoothing;
+namespace NL = CGAL::Nonlocal_smoothing::internal;
 
 int main()
 {

@@ -1,8 +1,8 @@
 // Noise level from quadric residuals: a noisy sampled sphere gives back the noise's standard
 // deviation; a noise-free one gives ~0; descriptor normalisation divides by sigma / sqrt(count).
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normal_noise_estimation.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/oriented_frames.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/normal_noise_estimation.h>
+#include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
+#include <CGAL/Nonlocal_smoothing/internal/patches.h>
 
 #include "test_support.h"
 
@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace NL = CGAL::Point_set_processing_3::internal::Nonlocal_smoothing;
+namespace NL = CGAL::Nonlocal_smoothing::internal;
 
 // Deterministic normal deviates (splitmix64 + Box-Muller), independent of the standard library.
 struct Rng

@@ -1,7 +1,7 @@
 // PCA frames and their MST orientation: a plane's frame, a right-handed basis, and spheres whose
 // normals are randomly flipped come out all pointing outwards (one component per sphere).
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/oriented_frames.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
+#include <CGAL/Nonlocal_smoothing/internal/patches.h>
 
 #include "test_support.h"
 
@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-namespace NL = CGAL::Point_set_processing_3::internal::Nonlocal_smoothing;
+namespace NL = CGAL::Nonlocal_smoothing::internal;
 
 static std::vector<Eigen::Vector3d> fibonacci_sphere(std::size_t n, const Eigen::Vector3d& c, double r)
 {

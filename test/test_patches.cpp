@@ -1,13 +1,13 @@
 // Stage 1: k-nearest-neighbour patches through CGAL's KD-tree equal a brute-force scan; the central
 // point comes first, also with duplicate points; the radius variant keeps to its ball; the leading
 // points of a wider patch are the narrower patch.
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/patches.h>
 #include "test_support.h"
 
 #include <algorithm>
 #include <random>
 
-namespace NL = CGAL::Point_set_processing_3::internal::Nonlocal_smoothing;
+namespace NL = CGAL::Nonlocal_smoothing::internal;
 
 static std::vector<Eigen::Vector3d> random_points(std::size_t n, unsigned seed)
 {

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <string>
 
-namespace NL = CGAL::Point_set_processing_3::internal::Nonlocal_smoothing;
+namespace NL = CGAL::Nonlocal_smoothing::internal;
 namespace NLP = CGAL::Nonlocal_smoothing::parameters;
 
 static std::vector<std::vector<double> > read_rows(const std::string& path)

@@ -1,12 +1,12 @@
 // Stage 3: the KD-tree fuzzy-sphere search in descriptor space returns exactly the brute-force
 // set {j : |v_i - v_j| < theta}, and the cap keeps the nearest ones.
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/similar_patch_search.h>
+#include <CGAL/Nonlocal_smoothing/internal/similar_patch_search.h>
 #include "test_support.h"
 
 #include <algorithm>
 #include <random>
 
-namespace NL = CGAL::Point_set_processing_3::internal::Nonlocal_smoothing;
+namespace NL = CGAL::Nonlocal_smoothing::internal;
 typedef NL::Similar_patch_search<3> Search;
 
 static std::vector<NL::Index> brute_force(const std::vector<Search::Descriptor>& v, std::size_t i, double theta)

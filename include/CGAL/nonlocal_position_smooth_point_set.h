@@ -1,5 +1,5 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
 #ifndef CGAL_NONLOCAL_POSITION_SMOOTH_POINT_SET_H
 #define CGAL_NONLOCAL_POSITION_SMOOTH_POINT_SET_H
@@ -8,15 +8,15 @@
 #include <CGAL/Nonlocal_smoothing/parameters.h>
 #include <CGAL/Nonlocal_smoothing/statistics.h>
 
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/canonical_alignment.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/canonical_mean_update.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normalized_frame.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/rpca_descriptors.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/similar_patch_search.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normal_height_pipeline.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/indices.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/stopwatch.h>
+#include <CGAL/Nonlocal_smoothing/internal/canonical_alignment.h>
+#include <CGAL/Nonlocal_smoothing/internal/canonical_mean_update.h>
+#include <CGAL/Nonlocal_smoothing/internal/normalized_frame.h>
+#include <CGAL/Nonlocal_smoothing/internal/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/rpca_descriptors.h>
+#include <CGAL/Nonlocal_smoothing/internal/similar_patch_search.h>
+#include <CGAL/Nonlocal_smoothing/internal/normal_height_pipeline.h>
+#include <CGAL/Nonlocal_smoothing/internal/indices.h>
+#include <CGAL/Nonlocal_smoothing/internal/stopwatch.h>
 
 #include <CGAL/Point_set_processing_3/internal/Callback_wrapper.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -174,7 +174,7 @@ Nonlocal_smoothing::Statistics
 nonlocal_position_smooth_point_set(PointRange& points,
                                    const NamedParameters& np = parameters::default_values())
 {
-  namespace NL = Point_set_processing_3::internal::Nonlocal_smoothing;
+  namespace NL = Nonlocal_smoothing::internal;
   namespace NLnp = Nonlocal_smoothing::internal_np;
   using parameters::choose_parameter;
   using parameters::get_parameter;

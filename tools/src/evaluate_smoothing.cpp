@@ -1,5 +1,5 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
 // evaluate_smoothing CLEAN MESH CLOUD...: the quality figures of each CLOUD against the clean sample
 // CLEAN and the clean surface MESH (all in the same frame, as make_default_input writes them).

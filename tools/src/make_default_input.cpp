@@ -1,5 +1,5 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
 // make_default_input MESH PREFIX [POINTS NOISE SEED]: the main job's input. Samples MESH uniformly by
 // area, moves the sample and the mesh to the frame where the sample has its centroid at the origin

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
 #include "progress.h"
 

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
 // Unit tests of the tool's parts that do not run the algorithm: file formats and property
 // preservation, atomic writing, option parsing, progress output. Usage: test_tool_units WORKDIR

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
 #ifndef CGAL_NONLOCAL_SMOOTHING_PARAMETERS_H
 #define CGAL_NONLOCAL_SMOOTHING_PARAMETERS_H
@@ -23,28 +23,6 @@ enum class Iteration_scheme
 };
 
 /// \ingroup PkgNonlocalSmoothingRef
-/// How the signs of the canonical frames of two similar patches are made to agree.
-enum class Frame_orientation
-{
-  /// The paper: each candidate patch is flipped by the one of the 8 axis reflections that
-  /// minimises the octant sub-patch PCA offset \f$\sigma_i\f$.
-  OCTANT_FLIPS,
-  /// Normal axes oriented consistently over the whole cloud by minimum-spanning-tree propagation
-  /// (as `CGAL::mst_orient_normals()`), tangent axes fixed by the patch's principal direction.
-  MST_PROPAGATION
-};
-
-/// \ingroup PkgNonlocalSmoothingRef
-/// What "similar" means.
-enum class Descriptor
-{
-  /// The paper: the three singular values of the RPCA low-rank part of the centred patch.
-  RPCA_SINGULAR_VALUES,
-  /// A sign-aware height field of the patch over its oriented tangent plane, sampled on rings.
-  HEIGHT_RINGS
-};
-
-/// \ingroup PkgNonlocalSmoothingRef
 /// The axes in which a patch is written before its robust PCA. The \f$\ell_1\f$ norm of RPCA's sparse
 /// part depends on the axes, so descriptors computed on the input's axes change when the input is
 /// rotated; in the patch's own principal axes they do not.
@@ -57,15 +35,17 @@ enum class Descriptor_frame
 };
 
 /// \ingroup PkgNonlocalSmoothingRef
-/// How the aligned central points of the similar patches move the query point.
-enum class Update_rule
+/// Which filter `CGAL::nonlocal_position_smooth_point_set()` runs.
+enum class Variant
 {
-  /// The paper: the mean of the aligned central points in canonical space, mapped back and
-  /// added to the patch mean.
-  CANONICAL_MEAN,
-  /// Move only along the oriented normal, by the non-local mean of the similar patches'
-  /// centre heights.
-  NORMAL_HEIGHT
+  /// The default: patches' PCA frames oriented by minimum-spanning-tree propagation, sign-aware
+  /// height-ring descriptors, a local quadric fit corrected by the similarity-weighted mean residual
+  /// of peer patches from a window of nearby points, moves along the normal only; the noise level is
+  /// estimated from the data, so no threshold is needed.
+  IMPROVED,
+  /// The paper's filter: RPCA singular-value descriptors, similar patches within \f$\theta\f$, octant
+  /// flips, the mean of the aligned central points in canonical space.
+  PAPER
 };
 
 /// \ingroup PkgNonlocalSmoothingRef
@@ -87,15 +67,25 @@ inline unsigned int default_number_of_neighbors(std::size_t n)
 constexpr double default_similarity_threshold = 0.01;
 
 /// \ingroup PkgNonlocalSmoothingRef
-/// The default variant: the improved one (see the user manual).
-constexpr Update_rule default_update_rule = Update_rule::NORMAL_HEIGHT;
+/// The default variant.
+constexpr Variant default_variant = Variant::IMPROVED;
 
 /// \ingroup PkgNonlocalSmoothingRef
 /// The default number of iterations of a variant: 2 for the improved one (a second iteration still
 /// helps, a third is flat), 1 for the paper's (a second iteration of scheme 1 makes it worse).
-inline unsigned int default_number_of_iterations(Update_rule rule)
+inline unsigned int default_number_of_iterations(Variant variant)
 {
-  return rule == Update_rule::NORMAL_HEIGHT ? 2u : 1u;
+  return variant == Variant::IMPROVED ? 2u : 1u;
+}
+
+/// \ingroup PkgNonlocalSmoothingRef
+/// The default peer window of the improved variant for patches of \f$K\f$ points: the \f$5K\f$ nearest
+/// points (the patch's own \f$K\f$ among them, which are not used as peers). Windows of \f$2K\f$ to
+/// \f$5K\f$ were measured; \f$5K\f$ is the best at 1.5% noise and close to the best at 1%
+/// (`doc/design_notes.md`).
+inline unsigned int default_peer_window_size(unsigned int k)
+{
+  return 5u * k;
 }
 
 /// \cond SKIP_IN_MANUAL
@@ -107,9 +97,8 @@ enum similarity_threshold_t { similarity_threshold };
 enum iteration_scheme_t { iteration_scheme };
 enum rpca_traits_t { rpca_traits };
 enum maximum_similar_patches_t { maximum_similar_patches };
-enum frame_orientation_t { frame_orientation };
-enum descriptor_t { descriptor };
-enum update_rule_t { update_rule };
+enum variant_t { variant };
+enum peer_window_size_t { peer_window_size };
 enum descriptor_frame_t { descriptor_frame };
 
 } // namespace internal_np
@@ -176,9 +165,8 @@ CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(similarity_threshold)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(iteration_scheme)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(rpca_traits)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(maximum_similar_patches)
-CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(frame_orientation)
-CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(descriptor)
-CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(update_rule)
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(variant)
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(peer_window_size)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(descriptor_frame)
 /// @}
 

@@ -1,8 +1,10 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
 #ifndef CGAL_NONLOCAL_SMOOTHING_STATISTICS_H
 #define CGAL_NONLOCAL_SMOOTHING_STATISTICS_H
+
+#include <CGAL/Nonlocal_smoothing/parameters.h>
 
 #include <cstddef>
 #include <vector>
@@ -38,9 +40,12 @@ struct Iteration_statistics
 /// Returned by `CGAL::nonlocal_position_smooth_point_set()`, to tune the threshold and follow the run.
 struct Statistics
 {
-  std::size_t number_of_points = 0;
+  Variant variant = default_variant;      ///< the variant that ran
+  std::size_t number_of_points = 0;       ///< points of the input
+  std::size_t number_of_distinct_points = 0; ///< distinct positions: repeated points are smoothed once and share the result
   std::size_t number_of_neighbors = 0;   ///< \f$K\f$ actually used
-  double similarity_threshold = 0;        ///< \f$\theta\f$ actually used, in the normalised frame
+  std::size_t peer_window_size = 0;      ///< the improved variant's peer window actually used (0 with the paper's)
+  double similarity_threshold = 0;        ///< \f$\theta\f$ actually used, in the normalised frame (0 with the improved variant)
   double bounding_box_diagonal = 0;       ///< length of the input's bounding-box diagonal (the unit of \f$\theta\f$)
   std::size_t iterations_done = 0;        ///< completed iterations
   bool interrupted = false;               ///< the callback asked to stop; the points were left unchanged

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // Support code for tests, benchmarks and tools (not part of the installed package):
 // ground-truth meshes, area-uniform sampling, normalisation and deterministic Gaussian noise.

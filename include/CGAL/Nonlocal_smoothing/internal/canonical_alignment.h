@@ -1,10 +1,10 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_CANONICAL_ALIGNMENT_H
-#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_CANONICAL_ALIGNMENT_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_CANONICAL_ALIGNMENT_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_CANONICAL_ALIGNMENT_H
 
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/patches.h>
 #include <CGAL/for_each.h>
 
 #include <Eigen/Core>
@@ -15,9 +15,8 @@
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
-namespace Point_set_processing_3 {
-namespace internal {
 namespace Nonlocal_smoothing {
+namespace internal {
 
 // Flip f in 0..7 negates canonical axis k iff bit k of f is set (f = 0 is the identity).
 inline Eigen::Vector3d apply_flip(int f, const Eigen::Vector3d& v)
@@ -238,10 +237,9 @@ inline int best_flip(const Canonical_patch& query, const Canonical_patch& candid
   return 0;
 }
 
-} // namespace Nonlocal_smoothing
 } // namespace internal
-} // namespace Point_set_processing_3
+} // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_CANONICAL_ALIGNMENT_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_CANONICAL_ALIGNMENT_H

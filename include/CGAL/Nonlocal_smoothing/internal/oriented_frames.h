@@ -1,10 +1,10 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_ORIENTED_FRAMES_H
-#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_ORIENTED_FRAMES_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_ORIENTED_FRAMES_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_ORIENTED_FRAMES_H
 
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/patches.h>
 
 #include <CGAL/for_each.h>
 
@@ -20,9 +20,8 @@
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
-namespace Point_set_processing_3 {
-namespace internal {
 namespace Nonlocal_smoothing {
+namespace internal {
 
 // The PCA frame of a patch: its mean, the normal (smallest-eigenvalue eigenvector) and a
 // right-handed tangent basis (tangent1 = largest-eigenvalue eigenvector, tangent2 = normal x
@@ -151,10 +150,9 @@ inline std::size_t mst_orient_frames(const std::vector<Eigen::Vector3d>& points,
   return components;
 }
 
-} // namespace Nonlocal_smoothing
 } // namespace internal
-} // namespace Point_set_processing_3
+} // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_ORIENTED_FRAMES_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_ORIENTED_FRAMES_H

@@ -1,10 +1,10 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_NOISE_ESTIMATION_H
-#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_NOISE_ESTIMATION_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMAL_NOISE_ESTIMATION_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMAL_NOISE_ESTIMATION_H
 
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/height_ring_descriptor.h>
+#include <CGAL/Nonlocal_smoothing/internal/height_ring_descriptor.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,9 +12,8 @@
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
-namespace Point_set_processing_3 {
-namespace internal {
 namespace Nonlocal_smoothing {
+namespace internal {
 
 inline double median_of(std::vector<double> v)
 {
@@ -69,10 +68,9 @@ inline void normalize_descriptors(std::vector<Height_ring_descriptor>& descripto
   }
 }
 
-} // namespace Nonlocal_smoothing
 } // namespace internal
-} // namespace Point_set_processing_3
+} // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_NOISE_ESTIMATION_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMAL_NOISE_ESTIMATION_H

@@ -1,12 +1,12 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_HEIGHT_UPDATE_H
-#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_HEIGHT_UPDATE_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMAL_HEIGHT_UPDATE_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMAL_HEIGHT_UPDATE_H
 
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/height_ring_descriptor.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/oriented_frames.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/height_ring_descriptor.h>
+#include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
+#include <CGAL/Nonlocal_smoothing/internal/patches.h>
 
 #include <Eigen/Core>
 
@@ -16,9 +16,8 @@
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
-namespace Point_set_processing_3 {
-namespace internal {
 namespace Nonlocal_smoothing {
+namespace internal {
 
 // Which patches feed the non-local mean of residuals (the ablation of research/NOTES.md).
 enum class Normal_height_peers
@@ -122,10 +121,9 @@ normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
   return result;
 }
 
-} // namespace Nonlocal_smoothing
 } // namespace internal
-} // namespace Point_set_processing_3
+} // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_HEIGHT_UPDATE_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMAL_HEIGHT_UPDATE_H

@@ -1,16 +1,15 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_STOPWATCH_H
-#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_STOPWATCH_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_STOPWATCH_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_STOPWATCH_H
 
 #include <chrono>
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
-namespace Point_set_processing_3 {
-namespace internal {
 namespace Nonlocal_smoothing {
+namespace internal {
 
 // Wall time of consecutive stages, for Nonlocal_smoothing::Stage_times (wall, not CPU: the stages
 // run in parallel).
@@ -28,10 +27,9 @@ public:
   }
 };
 
-} // namespace Nonlocal_smoothing
 } // namespace internal
-} // namespace Point_set_processing_3
+} // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_STOPWATCH_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_STOPWATCH_H

@@ -1,18 +1,17 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_CANONICAL_MEAN_UPDATE_H
-#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_CANONICAL_MEAN_UPDATE_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_CANONICAL_MEAN_UPDATE_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_CANONICAL_MEAN_UPDATE_H
 
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/canonical_alignment.h>
+#include <CGAL/Nonlocal_smoothing/internal/canonical_alignment.h>
 
 #include <vector>
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
-namespace Point_set_processing_3 {
-namespace internal {
 namespace Nonlocal_smoothing {
+namespace internal {
 
 // The paper's position update of point i from its similar set T_i: each similar patch j is mapped to
 // canonical space, flipped by its best flip f_j against patch i, and its central point taken; the
@@ -32,10 +31,9 @@ inline Eigen::Vector3d canonical_mean_update(Index query_position, const std::ve
   return query.mean + query.frame.transpose() * (sum / double(similar.size()));
 }
 
-} // namespace Nonlocal_smoothing
 } // namespace internal
-} // namespace Point_set_processing_3
+} // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_CANONICAL_MEAN_UPDATE_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_CANONICAL_MEAN_UPDATE_H

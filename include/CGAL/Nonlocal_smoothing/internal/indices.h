@@ -1,17 +1,16 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_INDICES_H
-#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_INDICES_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_INDICES_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_INDICES_H
 
 #include <cstdint>
 #include <vector>
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
-namespace Point_set_processing_3 {
-namespace internal {
 namespace Nonlocal_smoothing {
+namespace internal {
 
 // 32-bit point indices: patches store K of them per point, so halving them matters at 1M points.
 typedef std::uint32_t Index;
@@ -25,10 +24,9 @@ inline std::vector<Index> iota_indices(std::size_t n)
   return ids;
 }
 
-} // namespace Nonlocal_smoothing
 } // namespace internal
-} // namespace Point_set_processing_3
+} // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_INDICES_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_INDICES_H

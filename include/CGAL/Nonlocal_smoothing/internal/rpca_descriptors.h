@@ -1,11 +1,11 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_RPCA_DESCRIPTORS_H
-#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_RPCA_DESCRIPTORS_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_RPCA_DESCRIPTORS_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_RPCA_DESCRIPTORS_H
 
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/canonical_alignment.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/canonical_alignment.h>
+#include <CGAL/Nonlocal_smoothing/internal/patches.h>
 #include <CGAL/for_each.h>
 
 #include <array>
@@ -13,9 +13,8 @@
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
-namespace Point_set_processing_3 {
-namespace internal {
 namespace Nonlocal_smoothing {
+namespace internal {
 
 typedef std::array<double, 3> Rpca_descriptor;
 
@@ -44,10 +43,9 @@ compute_rpca_descriptors(const std::vector<Eigen::Vector3d>& points, const Patch
   return descriptors;
 }
 
-} // namespace Nonlocal_smoothing
 } // namespace internal
-} // namespace Point_set_processing_3
+} // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_RPCA_DESCRIPTORS_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_RPCA_DESCRIPTORS_H

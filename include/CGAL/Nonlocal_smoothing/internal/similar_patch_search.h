@@ -1,10 +1,10 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_SIMILAR_PATCH_SEARCH_H
-#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_SIMILAR_PATCH_SEARCH_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_SIMILAR_PATCH_SEARCH_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_SIMILAR_PATCH_SEARCH_H
 
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/patches.h>
 
 #include <CGAL/Dimension.h>
 #include <CGAL/Euclidean_distance.h>
@@ -23,9 +23,8 @@
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
-namespace Point_set_processing_3 {
-namespace internal {
 namespace Nonlocal_smoothing {
+namespace internal {
 
 // Squared Euclidean distance between two descriptors, summed in a fixed order so that the tree
 // search and a brute-force scan agree to the last bit.
@@ -148,10 +147,9 @@ private:
   std::vector<Index> m_position; // patch index -> search position
 };
 
-} // namespace Nonlocal_smoothing
 } // namespace internal
-} // namespace Point_set_processing_3
+} // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_SIMILAR_PATCH_SEARCH_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_SIMILAR_PATCH_SEARCH_H

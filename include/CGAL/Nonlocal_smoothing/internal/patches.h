@@ -1,10 +1,10 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_PATCHES_H
-#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_PATCHES_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_PATCHES_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_PATCHES_H
 
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/indices.h>
+#include <CGAL/Nonlocal_smoothing/internal/indices.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/assertions.h>
 #include <CGAL/property_map.h>
@@ -19,9 +19,8 @@
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
-namespace Point_set_processing_3 {
-namespace internal {
 namespace Nonlocal_smoothing {
+namespace internal {
 
 // The local patch of every point: the indices of its K nearest neighbours, the point itself first
 // (the paper's M includes the central point). Rows have a fixed stride K; with a neighbourhood
@@ -129,10 +128,9 @@ inline Eigen::Vector3d centred_patch(const std::vector<Eigen::Vector3d>& points,
   return mean;
 }
 
-} // namespace Nonlocal_smoothing
 } // namespace internal
-} // namespace Point_set_processing_3
+} // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_PATCHES_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_PATCHES_H

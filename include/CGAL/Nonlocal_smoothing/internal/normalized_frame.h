@@ -1,8 +1,8 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMALIZED_FRAME_H
-#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMALIZED_FRAME_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMALIZED_FRAME_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMALIZED_FRAME_H
 
 #include <CGAL/number_utils.h>
 #include <CGAL/property_map.h>
@@ -17,9 +17,8 @@
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
-namespace Point_set_processing_3 {
-namespace internal {
 namespace Nonlocal_smoothing {
+namespace internal {
 
 // The frame in which the similarity threshold is defined: bounding-box centre at the origin, unit
 // bounding-box diagonal (the paper's data is normalised this way). Working in it also keeps large
@@ -70,10 +69,9 @@ private:
   double m_diagonal = 0.;
 };
 
-} // namespace Nonlocal_smoothing
 } // namespace internal
-} // namespace Point_set_processing_3
+} // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMALIZED_FRAME_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMALIZED_FRAME_H

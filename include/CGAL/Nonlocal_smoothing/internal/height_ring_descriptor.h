@@ -1,11 +1,11 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_HEIGHT_RING_DESCRIPTOR_H
-#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_HEIGHT_RING_DESCRIPTOR_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_HEIGHT_RING_DESCRIPTOR_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_HEIGHT_RING_DESCRIPTOR_H
 
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/oriented_frames.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
+#include <CGAL/Nonlocal_smoothing/internal/patches.h>
 
 #include <CGAL/for_each.h>
 
@@ -19,9 +19,8 @@
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
-namespace Point_set_processing_3 {
-namespace internal {
 namespace Nonlocal_smoothing {
+namespace internal {
 
 // The height field of patch i over its oriented PCA plane (through the patch mean, normal n_i):
 // a neighbour p_k has height h_k = (p_k - mean_i).n_i and tangential offset (u_k, v_k) from the
@@ -202,10 +201,9 @@ compute_height_ring_descriptors(const std::vector<Eigen::Vector3d>& points, cons
   return d;
 }
 
-} // namespace Nonlocal_smoothing
 } // namespace internal
-} // namespace Point_set_processing_3
+} // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_HEIGHT_RING_DESCRIPTOR_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_HEIGHT_RING_DESCRIPTOR_H

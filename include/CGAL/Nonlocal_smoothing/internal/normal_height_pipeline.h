@@ -1,16 +1,16 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_HEIGHT_PIPELINE_H
-#define CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_HEIGHT_PIPELINE_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMAL_HEIGHT_PIPELINE_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMAL_HEIGHT_PIPELINE_H
 
 #include <CGAL/Nonlocal_smoothing/statistics.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/height_ring_descriptor.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normal_height_update.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/normal_noise_estimation.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/oriented_frames.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/patches.h>
-#include <CGAL/Point_set_processing_3/internal/Nonlocal_smoothing/stopwatch.h>
+#include <CGAL/Nonlocal_smoothing/internal/height_ring_descriptor.h>
+#include <CGAL/Nonlocal_smoothing/internal/normal_height_update.h>
+#include <CGAL/Nonlocal_smoothing/internal/normal_noise_estimation.h>
+#include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
+#include <CGAL/Nonlocal_smoothing/internal/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/stopwatch.h>
 
 #include <CGAL/for_each.h>
 
@@ -20,9 +20,8 @@
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
-namespace Point_set_processing_3 {
-namespace internal {
 namespace Nonlocal_smoothing {
+namespace internal {
 
 // Number of window points per patch point: the non-local mean draws its peers from the 5K nearest
 // points minus the own K (research/NOTES.md: 2K-5K windows measured; 5K minus the own patch is the
@@ -106,10 +105,9 @@ bool normal_height_iteration(const std::vector<Eigen::Vector3d>& positions, unsi
   return !stopped;
 }
 
-} // namespace Nonlocal_smoothing
 } // namespace internal
-} // namespace Point_set_processing_3
+} // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_PSP_INTERNAL_NONLOCAL_SMOOTHING_NORMAL_HEIGHT_PIPELINE_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMAL_HEIGHT_PIPELINE_H
