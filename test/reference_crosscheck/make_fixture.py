@@ -1,13 +1,20 @@
 #!/usr/bin/python3
-"""Writes the cross-check fixture of test_reference_crosscheck.cpp from the independent Python
-reference of the paper (shared/reference/ref_nonlocal.py, not part of this package).
+"""Writes the cross-check fixture of test_reference_crosscheck.cpp (test/data/crosscheck/) from an
+independent Python implementation of the paper, which is not part of this package and is not
+shipped with it (see test/data/crosscheck/README.md). The tests only read the fixture; this script
+is needed only to regenerate it.
 
-  /usr/bin/python3 make_fixture.py /work/shared/reference MESH.off OUTDIR [--n 400] [--K 30] [--theta 0.02]
+  /usr/bin/python3 test/reference_crosscheck/make_fixture.py REFERENCE_DIR MESH.off OUTDIR \
+      [--n 400] [--K 30] [--theta 0.05]
 
-It samples MESH (the reference's prepare.py: 1% noise, seed 0), normalises the noisy cloud to this
-package's frame (bounding-box centre at 0, unit diagonal) so that theta means the same on both
-sides, and runs the reference's stages with the settings this package's INPUT_AXES descriptor frame
-and default RPCA (lambda = 1/sqrt(3)) reproduce:
+REFERENCE_DIR is the directory of that implementation: it must hold ref_nonlocal.py (the filter's
+stages), prepare.py (sampling and noise) and common_io.py. With CGAL's fandisk_large.off and the
+default options the script rewrites the committed fixture byte for byte.
+
+It samples MESH (prepare.py: 1% noise, seed 0), normalises the noisy cloud to this package's frame
+(bounding-box centre at 0, unit diagonal) so that theta means the same on both sides, and runs the
+reference's stages with the settings this package's INPUT_AXES descriptor frame and default RPCA
+(lambda = 1/sqrt(3)) reproduce:
   input.xyz        the cloud (normalised)
   descriptors.txt  singular values of the RPCA low-rank part, per point
   pairs.txt        for every similar pair (i, j): i j tie x y z, with (x, y, z) = F_i^T S_f F_j (p_j - mean_j)
@@ -26,15 +33,25 @@ import numpy as np
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("reference")
-    ap.add_argument("mesh")
-    ap.add_argument("outdir")
+    ap = argparse.ArgumentParser(description="Regenerates test/data/crosscheck/ from an independent "
+                                 "implementation of the paper (not part of this package).")
+    ap.add_argument("reference", metavar="REFERENCE_DIR",
+                    help="directory of the independent implementation (ref_nonlocal.py, prepare.py, common_io.py)")
+    ap.add_argument("mesh", metavar="MESH.off", help="the mesh to sample (the fixture: CGAL's fandisk_large.off)")
+    ap.add_argument("outdir", metavar="OUTDIR")
     ap.add_argument("--n", type=int, default=400)
     ap.add_argument("--K", type=int, default=30)
-    ap.add_argument("--theta", type=float, default=0.02)
+    ap.add_argument("--theta", type=float, default=0.05)
     args = ap.parse_args()
-    sys.path.insert(0, args.reference)
+    missing = [f for f in ("ref_nonlocal.py", "prepare.py", "common_io.py")
+               if not os.path.isfile(os.path.join(args.reference, f))]
+    if missing:
+        ap.error("REFERENCE_DIR %r does not hold %s: give the directory of the independent "
+                 "implementation of the paper (see test/data/crosscheck/README.md)"
+                 % (args.reference, ", ".join(missing)))
+    if not os.path.isfile(args.mesh):
+        ap.error("cannot read the mesh %r" % args.mesh)
+    sys.path.insert(0, os.path.abspath(args.reference))
     import ref_nonlocal as ref
     from common_io import read_xyz
 
