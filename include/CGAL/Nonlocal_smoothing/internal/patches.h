@@ -44,7 +44,8 @@ Patches compute_patches(const std::vector<Eigen::Vector3d>& points, unsigned int
 {
   typedef CGAL::Simple_cartesian<double> Kernel;
   typedef Kernel::Point_3 Point;
-  typedef Neighbor_query<Kernel, std::vector<Point>&, CGAL::Identity_property_map<Point> > Query;
+  typedef CGAL::Point_set_processing_3::internal::Neighbor_query<Kernel, std::vector<Point>&,
+                                                                 CGAL::Identity_property_map<Point> > Query;
 
   std::vector<Point> cgal_points;
   cgal_points.reserve(points.size());
