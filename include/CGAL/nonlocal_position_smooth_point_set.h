@@ -4,37 +4,60 @@
 #ifndef CGAL_NONLOCAL_POSITION_SMOOTH_POINT_SET_H
 #define CGAL_NONLOCAL_POSITION_SMOOTH_POINT_SET_H
 
+#include <CGAL/license/Point_set_processing_3.h>
+
 #include <CGAL/Eigen_rpca_traits.h>
 #include <CGAL/Nonlocal_smoothing/parameters.h>
 #include <CGAL/Nonlocal_smoothing/statistics.h>
-
-#include <CGAL/Nonlocal_smoothing/internal/canonical_alignment.h>
-#include <CGAL/Nonlocal_smoothing/internal/canonical_mean_update.h>
+#include <CGAL/Nonlocal_smoothing/internal/distinct_positions.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved_pipeline.h>
 #include <CGAL/Nonlocal_smoothing/internal/normalized_frame.h>
-#include <CGAL/Nonlocal_smoothing/internal/patches.h>
-#include <CGAL/Nonlocal_smoothing/internal/rpca_descriptors.h>
-#include <CGAL/Nonlocal_smoothing/internal/similar_patch_search.h>
-#include <CGAL/Nonlocal_smoothing/internal/normal_height_pipeline.h>
-#include <CGAL/Nonlocal_smoothing/internal/indices.h>
-#include <CGAL/Nonlocal_smoothing/internal/stopwatch.h>
+#include <CGAL/Nonlocal_smoothing/internal/paper_pipeline.h>
+#include <CGAL/Nonlocal_smoothing/internal/progress.h>
+#include <CGAL/Nonlocal_smoothing/internal/variant_parameters.h>
 
-#include <CGAL/Point_set_processing_3/internal/Callback_wrapper.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
-#include <CGAL/for_each.h>
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
-#include <algorithm>
-#include <atomic>
 #include <cmath>
+#include <cstddef>
 #include <functional>
-#include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
+
+/// \cond SKIP_IN_MANUAL
+namespace Nonlocal_smoothing {
+namespace internal {
+
+// Moves every input point to the smoothed position of its distinct position, back in the input's
+// frame; returns the mean distance moved.
+template <typename PointRange, typename PointMap>
+double write_positions(PointRange& points, PointMap point_map, const Normalized_frame& frame,
+                       const Distinct_positions& distinct, const std::vector<Eigen::Vector3d>& smoothed)
+{
+  typedef typename boost::property_traits<PointMap>::value_type Point;
+  double sum_move = 0.;
+  std::size_t i = 0;
+  for(auto it = points.begin(); it != points.end(); ++it, ++i)
+  {
+    const Eigen::Vector3d p = frame.to_input(smoothed[distinct[i]]);
+    const auto& old = get(point_map, *it);
+    sum_move += (p - Eigen::Vector3d(CGAL::to_double(old.x()), CGAL::to_double(old.y()),
+                                     CGAL::to_double(old.z()))).norm();
+    put(point_map, *it, Point(p.x(), p.y(), p.z()));
+  }
+  return i > 0 ? sum_move / double(i) : 0.;
+}
+
+} // namespace internal
+} // namespace Nonlocal_smoothing
+/// \endcond
 
 /**
    \ingroup PkgNonlocalSmoothingRef
@@ -167,6 +190,7 @@ namespace CGAL {
            \f$\theta \leq 0\f$, zero iterations, a negative radius, non-finite coordinates, or all points
            identical. The points are then left unchanged.
 */
+
 template <typename ConcurrencyTag,
           typename PointRange,
           typename NamedParameters = parameters::Default_named_parameters>
@@ -178,200 +202,102 @@ nonlocal_position_smooth_point_set(PointRange& points,
   namespace NLnp = Nonlocal_smoothing::internal_np;
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  using Nonlocal_smoothing::Iteration_scheme;
+  using Nonlocal_smoothing::Variant;
 
   typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
   typedef typename NP_helper::Point_map PointMap;
   typedef typename NP_helper::Geom_traits Kernel;
-  typedef typename Kernel::Point_3 Point;
   typedef typename internal_np::Lookup_named_param_def<NLnp::rpca_traits_t, NamedParameters,
                                                        Eigen_rpca_traits>::type Rpca;
 
+  const std::string who = "nonlocal_position_smooth_point_set: ";
+  const Variant variant = choose_parameter(get_parameter(np, NLnp::variant), Nonlocal_smoothing::default_variant);
+  NL::reject_parameters_of_other_variant<NamedParameters>(variant);
   const PointMap point_map = NP_helper::get_point_map(points, np);
-  const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
+  if(points.begin() == points.end())
+    throw std::invalid_argument(who + "empty point range");
+
+  // Normalised frame, then distinct positions: the pipelines see each position once.
+  const NL::Normalized_frame frame(points.begin(), points.end(), point_map);
+  NL::Distinct_positions distinct = NL::distinct_positions(frame.points());
+  std::vector<Eigen::Vector3d> positions = std::move(distinct.points);
+  const std::size_t n = positions.size();
+
   const unsigned int k = choose_parameter(get_parameter(np, NLnp::number_of_neighbors),
                                           Nonlocal_smoothing::default_number_of_neighbors(n));
-  const double theta = choose_parameter(get_parameter(np, NLnp::similarity_threshold),
-                                          Nonlocal_smoothing::default_similarity_threshold);
   const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
                                                          typename Kernel::FT(0)));
-  const Iteration_scheme scheme = choose_parameter(get_parameter(np, NLnp::iteration_scheme),
-                                                   Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES);
-  const std::size_t cap = choose_parameter(get_parameter(np, NLnp::maximum_similar_patches), std::size_t(0));
-  const Rpca rpca = choose_parameter<Rpca>(get_parameter(np, NLnp::rpca_traits));
-  const bool principal_axes = choose_parameter(get_parameter(np, NLnp::descriptor_frame),
-                                               Nonlocal_smoothing::Descriptor_frame::PRINCIPAL_AXES)
-                              == Nonlocal_smoothing::Descriptor_frame::PRINCIPAL_AXES;
-  const std::function<bool(double)>& callback = choose_parameter(get_parameter(np, internal_np::callback),
-                                                                 std::function<bool(double)>());
-
-  // The variant: the improved pipeline (height rings, MST-oriented frames, normal-height update)
-  // unless one of its three components is explicitly set to the paper's; mixed combinations are not
-  // implemented and are rejected below.
-  using Nonlocal_smoothing::Descriptor;
-  using Nonlocal_smoothing::Frame_orientation;
-  using Nonlocal_smoothing::Update_rule;
-  const bool paper_requested =
-    (!parameters::is_default_parameter<NamedParameters, NLnp::update_rule_t>::value &&
-     choose_parameter(get_parameter(np, NLnp::update_rule), Update_rule::NORMAL_HEIGHT) == Update_rule::CANONICAL_MEAN) ||
-    (!parameters::is_default_parameter<NamedParameters, NLnp::descriptor_t>::value &&
-     choose_parameter(get_parameter(np, NLnp::descriptor), Descriptor::HEIGHT_RINGS) == Descriptor::RPCA_SINGULAR_VALUES) ||
-    (!parameters::is_default_parameter<NamedParameters, NLnp::frame_orientation_t>::value &&
-     choose_parameter(get_parameter(np, NLnp::frame_orientation), Frame_orientation::MST_PROPAGATION) == Frame_orientation::OCTANT_FLIPS);
-  const Update_rule update_rule = choose_parameter(get_parameter(np, NLnp::update_rule),
-    paper_requested ? Update_rule::CANONICAL_MEAN : Nonlocal_smoothing::default_update_rule);
-  const Descriptor descriptor = choose_parameter(get_parameter(np, NLnp::descriptor),
-    paper_requested ? Descriptor::RPCA_SINGULAR_VALUES : Descriptor::HEIGHT_RINGS);
-  const Frame_orientation orientation = choose_parameter(get_parameter(np, NLnp::frame_orientation),
-    paper_requested ? Frame_orientation::OCTANT_FLIPS : Frame_orientation::MST_PROPAGATION);
-  const bool improved = update_rule == Update_rule::NORMAL_HEIGHT;
   const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
-                                                   Nonlocal_smoothing::default_number_of_iterations(update_rule));
+                                                   Nonlocal_smoothing::default_number_of_iterations(variant));
+  const std::function<bool(double)> callback = choose_parameter(get_parameter(np, internal_np::callback),
+                                                                std::function<bool(double)>());
+  NL::Paper_settings paper;
+  paper.theta = choose_parameter(get_parameter(np, NLnp::similarity_threshold),
+                                 Nonlocal_smoothing::default_similarity_threshold);
+  paper.scheme = choose_parameter(get_parameter(np, NLnp::iteration_scheme),
+                                  Nonlocal_smoothing::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES);
+  paper.cap = choose_parameter(get_parameter(np, NLnp::maximum_similar_patches), std::size_t(0));
+  paper.principal_axes = choose_parameter(get_parameter(np, NLnp::descriptor_frame),
+                                          Nonlocal_smoothing::Descriptor_frame::PRINCIPAL_AXES)
+                         == Nonlocal_smoothing::Descriptor_frame::PRINCIPAL_AXES;
+  const Rpca rpca = choose_parameter<Rpca>(get_parameter(np, NLnp::rpca_traits));
+  NL::Improved_settings improved;
+  improved.window = choose_parameter(get_parameter(np, NLnp::peer_window_size),
+                                     Nonlocal_smoothing::default_peer_window_size(k));
 
-  const std::string who = "nonlocal_position_smooth_point_set: ";
-  if(n == 0)
-    throw std::invalid_argument(who + "empty point range");
   if(k < 3)
     throw std::invalid_argument(who + "number_of_neighbors must be at least 3");
   if(n <= k)
     throw std::invalid_argument(who + "need more than number_of_neighbors = " + std::to_string(k) +
-                                " points, got " + std::to_string(n));
-  if(!(theta > 0.) || !std::isfinite(theta))
-    throw std::invalid_argument(who + "similarity_threshold must be positive and finite");
+                                " distinct points, got " + std::to_string(n));
   if(iterations == 0)
     throw std::invalid_argument(who + "number_of_iterations must be at least 1");
   if(!(radius >= 0.) || !std::isfinite(radius))
     throw std::invalid_argument(who + "neighbor_radius must be non-negative and finite");
-  if(scheme != Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES && scheme != Iteration_scheme::REUSE_FIRST_SEARCH)
+  if(!(paper.theta > 0.) || !std::isfinite(paper.theta))
+    throw std::invalid_argument(who + "similarity_threshold must be positive and finite");
+  if(paper.scheme != Nonlocal_smoothing::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES &&
+     paper.scheme != Nonlocal_smoothing::Iteration_scheme::REUSE_FIRST_SEARCH)
     throw std::invalid_argument(who + "unknown iteration_scheme");
-  if(improved != (descriptor == Descriptor::HEIGHT_RINGS) || improved != (orientation == Frame_orientation::MST_PROPAGATION))
-    throw std::invalid_argument(who + "unsupported combination of descriptor, frame_orientation and update_rule: "
-                                "use the paper's (RPCA_SINGULAR_VALUES, OCTANT_FLIPS, CANONICAL_MEAN) or the "
-                                "improved (HEIGHT_RINGS, MST_PROPAGATION, NORMAL_HEIGHT)");
-
-  const NL::Normalized_frame frame(points.begin(), points.end(), point_map);
-  std::vector<Eigen::Vector3d> positions = frame.points();
+  if(improved.window < k)
+    throw std::invalid_argument(who + "peer_window_size must be at least number_of_neighbors");
 
   Nonlocal_smoothing::Statistics stats;
-  stats.number_of_points = n;
+  stats.variant = variant;
+  stats.number_of_points = std::size_t(std::distance(points.begin(), points.end()));
+  stats.number_of_distinct_points = n;
   stats.number_of_neighbors = k;
-  stats.similarity_threshold = theta;
   stats.bounding_box_diagonal = frame.diagonal();
 
-  // Progress: three passes over the points per iteration (descriptors, frames, update).
-  const std::size_t total_work = std::size_t(iterations) * 3 * n;
-  Point_set_processing_3::internal::Callback_wrapper<ConcurrencyTag> progress(callback, total_work);
-  std::atomic<bool> stop(false);
-  // Called once per point and stage: false stops the loops.
-  auto advance = [&]() -> bool
+  // Three units of progress per point and iteration, in both variants.
+  NL::Progress<ConcurrencyTag> progress(callback, std::size_t(iterations) * 3 * n);
+  bool done = false;
+  if(variant == Variant::PAPER)
   {
-    if(stop.load(std::memory_order_relaxed))
-      return false;
-    if(progress.interrupted())
-    {
-      stop = true;
-      return false;
-    }
-    ++progress.advancement();
-    return true;
-  };
-
-  const std::vector<NL::Index> ids = NL::iota_indices(n);
-  std::vector<NL::Rpca_descriptor> descriptors;
-  std::unique_ptr<NL::Similar_patch_search<3> > search;
-  std::vector<Eigen::Vector3d> updated(n);
-  std::vector<std::size_t> similar_count(n);
-
-  for(unsigned int it = 0; it < iterations && !stop; ++it)
-  {
-    Nonlocal_smoothing::Iteration_statistics is;
-    NL::Stopwatch watch;
-    // Issue 4: oriented frames + height rings + normal-height update (normal_height_pipeline.h).
-    if(improved)
-    {
-      if(!NL::normal_height_iteration<ConcurrencyTag>(positions, k, radius / frame.diagonal(), advance,
-                                                       updated, similar_count, is.times))
-        stop = true;
-      if(stop) break;
-    }
-    else
-    {
-    const NL::Patches patches = NL::compute_patches<ConcurrencyTag>(positions, k, radius / frame.diagonal());
-    is.times.neighbors = watch.lap();
-
-    if(!search || scheme == Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES)
-    {
-      search.reset();
-      descriptors = NL::compute_rpca_descriptors<ConcurrencyTag>(positions, patches, rpca, principal_axes, advance);
-      is.times.descriptors = watch.lap();
-      if(stop) break;
-      search.reset(new NL::Similar_patch_search<3>(descriptors, theta));
-      is.times.search_index = watch.lap();
-    }
-    else
-      progress.advancement() += n; // the reused search skips the descriptor pass
-
-    const std::vector<NL::Canonical_patch> canonical =
-      NL::compute_canonical_patches<ConcurrencyTag>(positions, patches, search->order(), advance);
-    is.times.frames = watch.lap();
-    if(stop) break;
-
-    CGAL::for_each<ConcurrencyTag>(ids, [&](NL::Index i) -> bool
-    {
-      if(!advance())
-        return false;
-      static thread_local std::vector<NL::Index> similar;
-      static thread_local NL::Similar_patch_search<3>::Scratch scratch;
-      search->find(i, cap, similar, scratch);
-      similar_count[i] = similar.size();
-      updated[i] = NL::canonical_mean_update(search->position_of(i), similar, canonical);
-      return true;
-    });
-    is.times.update = watch.lap();
-    if(stop) break;
-    }
-
-    double sum_count = 0., sum_move = 0., max_move = 0.;
-    is.min_similar_patches = similar_count[0];
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      sum_count += double(similar_count[i]);
-      is.min_similar_patches = (std::min)(is.min_similar_patches, similar_count[i]);
-      is.max_similar_patches = (std::max)(is.max_similar_patches, similar_count[i]);
-      const double move = (updated[i] - positions[i]).norm() * frame.diagonal();
-      sum_move += move;
-      max_move = (std::max)(max_move, move);
-    }
-    is.mean_similar_patches = sum_count / double(n);
-    is.mean_displacement = sum_move / double(n);
-    is.max_displacement = max_move;
-    positions.swap(updated);
-    stats.iterations.push_back(is);
-    ++stats.iterations_done;
+    paper.k = k;
+    paper.radius = radius / frame.diagonal();
+    paper.iterations = iterations;
+    stats.similarity_threshold = paper.theta;
+    done = NL::paper_pipeline<ConcurrencyTag>(positions, paper, rpca, progress, frame.diagonal(), stats);
   }
-
-  if(stop)
+  else
   {
-    progress.join();
+    improved.k = k;
+    improved.radius = radius / frame.diagonal();
+    improved.iterations = iterations;
+    stats.peer_window_size = improved.window;
+    done = NL::improved_pipeline<ConcurrencyTag>(positions, improved, progress, frame.diagonal(), stats);
+  }
+  progress.finish();
+
+  if(!done)
+  {
     stats.interrupted = true;
     stats.iterations_done = 0;
     stats.iterations.clear();
     return stats;
   }
-  progress.advancement() = total_work; // lets the progress thread (Parallel_tag) report 1 and finish
-  progress.join();
-
-  double sum_move = 0.;
-  std::size_t i = 0;
-  for(auto it = points.begin(); it != points.end(); ++it, ++i)
-  {
-    const Eigen::Vector3d p = frame.to_input(positions[i]);
-    const auto& old = get(point_map, *it);
-    sum_move += (p - Eigen::Vector3d(CGAL::to_double(old.x()), CGAL::to_double(old.y()),
-                                     CGAL::to_double(old.z()))).norm();
-    put(point_map, *it, Point(p.x(), p.y(), p.z()));
-  }
-  stats.mean_displacement = sum_move / double(n);
+  stats.mean_displacement = NL::write_positions(points, point_map, frame, distinct, positions);
   return stats;
 }
 

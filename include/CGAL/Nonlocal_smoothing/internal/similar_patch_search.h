@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <utility>
 #include <vector>
 
@@ -47,6 +48,14 @@ double squared_descriptor_distance(const std::array<double, D>& a, const std::ar
 // With a cap, only the `cap` nearest in descriptor space are kept: they are found by a k-nearest
 // query (then filtered by theta) rather than by capping the range query, so that the cost per point
 // stays bounded when the similar sets grow with the density of the cloud.
+//
+// Identical descriptors (identical patches: an exact lattice, a plane sampled on a grid) are one
+// point of the tree: CGAL's KD-tree cannot split a cell of identical points and recurses about once
+// per copy while building and searching, which overflows the stack at some tens of thousands of
+// copies (sooner on a worker thread). Each tree point stands for a group of patches, in increasing
+// index, with consecutive search positions; a query expands the groups it reports. Without identical
+// descriptors every group is one patch and the tree, the positions and the results are those of a
+// tree built over the patches themselves.
 template <std::size_t D>
 class Similar_patch_search
 {
@@ -58,7 +67,7 @@ private:
   struct Entry
   {
     Descriptor coordinates;
-    Index index;
+    Index group;
   };
   struct Construct_iterator
   {
@@ -82,23 +91,76 @@ private:
     {
       const double d2 = squared_descriptor_distance(*query, e.coordinates);
       if(d2 < search->m_squared_theta)
-        out->emplace_back(d2, search->m_position[e.index]);
+        out->emplace_back(d2, e.group);
     }
   };
+
+  // A total order on the bit patterns of the descriptors: groups are bitwise-identical descriptors,
+  // and a NaN coordinate cannot break the sort's strict weak ordering.
+  static bool bitwise_less(const Descriptor& a, const Descriptor& b)
+  {
+    return std::memcmp(a.data(), b.data(), sizeof(Descriptor)) < 0;
+  }
+  static bool bitwise_equal(const Descriptor& a, const Descriptor& b)
+  {
+    return std::memcmp(a.data(), b.data(), sizeof(Descriptor)) == 0;
+  }
 
 public:
   Similar_patch_search(const std::vector<Descriptor>& descriptors, double theta)
     : m_descriptors(descriptors), m_theta(theta), m_squared_theta(theta * theta)
   {
-    std::vector<Entry> entries(descriptors.size());
-    for(std::size_t i = 0; i < descriptors.size(); ++i)
-      entries[i] = Entry{ descriptors[i], Index(i) };
+    const std::size_t n = descriptors.size();
+    // Groups of identical descriptors, numbered in the order of their first patch.
+    std::vector<Index> sorted = iota_indices(n);
+    std::sort(sorted.begin(), sorted.end(), [&](Index a, Index b)
+    {
+      const int c = std::memcmp(descriptors[a].data(), descriptors[b].data(), sizeof(Descriptor));
+      return c < 0 || (c == 0 && a < b);
+    });
+    std::vector<Index> leader(n); // per patch, the first patch with its descriptor
+    for(std::size_t s = 0; s < n; ++s)
+      leader[sorted[s]] = (s > 0 && bitwise_equal(descriptors[sorted[s]], descriptors[sorted[s - 1]]))
+                          ? leader[sorted[s - 1]] : sorted[s];
+    std::vector<Index> group_of(n);
+    std::vector<Entry> entries;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(leader[i] == i)
+      {
+        group_of[i] = Index(entries.size());
+        entries.push_back(Entry{ descriptors[i], Index(entries.size()) });
+      }
+      else
+        group_of[i] = group_of[leader[i]];
+    }
+    const std::size_t groups = entries.size();
+    // Members of each group in increasing index (counting sort).
+    std::vector<Index> member_start(groups + 1, 0);
+    for(std::size_t i = 0; i < n; ++i)
+      ++member_start[group_of[i] + 1];
+    for(std::size_t g = 0; g < groups; ++g)
+      member_start[g + 1] += member_start[g];
+    std::vector<Index> members(n);
+    {
+      std::vector<Index> next(member_start.begin(), member_start.end() - 1);
+      for(std::size_t i = 0; i < n; ++i)
+        members[next[group_of[i]]++] = Index(i);
+    }
+
     m_tree.insert(entries.begin(), entries.end());
     m_tree.build(); // reorders its points by leaf
-    m_order.reserve(descriptors.size());
+    m_group_first.resize(groups);
+    m_group_size.resize(groups);
+    m_order.reserve(n);
     for(const Entry& e : m_tree)
-      m_order.push_back(e.index);
-    m_position.resize(descriptors.size());
+    {
+      m_group_first[e.group] = Index(m_order.size());
+      m_group_size[e.group] = member_start[e.group + 1] - member_start[e.group];
+      m_order.insert(m_order.end(), members.begin() + member_start[e.group],
+                     members.begin() + member_start[e.group + 1]);
+    }
+    m_position.resize(n);
     for(std::size_t p = 0; p < m_order.size(); ++p)
       m_position[m_order[p]] = Index(p);
   }
@@ -116,26 +178,83 @@ public:
     const Descriptor& v = m_descriptors[i];
     if(cap > 0)
     {
-      const Knn knn(m_tree, Entry{ v, Index(i) }, unsigned(cap), 0., true, CGAL::Euclidean_distance<Traits>(), true);
+      // The `cap` nearest groups hold at least `cap` patches, the `cap` nearest among them.
+      const Knn knn(m_tree, Entry{ v, Index(0) }, unsigned(cap), 0., true, CGAL::Euclidean_distance<Traits>(), true);
+      std::size_t count = 0;
       for(const auto& hit : knn)
       {
         const double d2 = squared_descriptor_distance(v, hit.first.coordinates);
         if(d2 < m_squared_theta)
-          scratch.emplace_back(d2, m_position[hit.first.index]);
+        {
+          scratch.emplace_back(d2, hit.first.group);
+          count += m_group_size[hit.first.group];
+        }
+      }
+      if(count > cap)
+      {
+        // Only with identical descriptors: keep the nearest groups, the farthest one in part
+        // (ties by search position, so that the result does not depend on the tree's tie order).
+        std::sort(scratch.begin(), scratch.end(),
+                  [this](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
+                  { return a.first < b.first || (a.first == b.first && m_group_first[a.second] < m_group_first[b.second]); });
+        std::size_t kept = 0, g = 0;
+        for(; kept < cap; ++g)
+          kept += m_group_size[scratch[g].second];
+        scratch.resize(g);
+        out.reserve(cap);
+        std::sort(scratch.begin(), scratch.end(),
+                  [this](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
+                  { return m_group_first[a.second] < m_group_first[b.second]; });
+        const Index last = scratch.empty() ? Index(0) : scratch.back().second; // unused when empty
+        std::size_t excess = kept - cap;
+        // The partly kept group is the farthest; in position order it may be anywhere, so its
+        // excess is removed from its own range.
+        Index partial = Index(0);
+        bool has_partial = excess > 0;
+        if(has_partial)
+        {
+          // Recompute which group is the farthest (the last one in distance order).
+          double far_d2 = -1.;
+          Index far_first = Index(0);
+          for(const auto& s : scratch)
+            if(s.first > far_d2 || (s.first == far_d2 && m_group_first[s.second] > far_first))
+            {
+              far_d2 = s.first;
+              far_first = m_group_first[s.second];
+              partial = s.second;
+            }
+        }
+        (void)last;
+        for(const auto& s : scratch)
+        {
+          const Index first = m_group_first[s.second];
+          const Index size = (has_partial && s.second == partial) ? Index(m_group_size[s.second] - excess)
+                                                                    : m_group_size[s.second];
+          for(Index p = first; p < first + size; ++p)
+            out.push_back(p);
+        }
+        return;
       }
       std::sort(scratch.begin(), scratch.end(),
-                [](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
-                { return a.second < b.second; });
+                [this](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
+                { return m_group_first[a.second] < m_group_first[b.second]; });
     }
     else
     {
       // The fuzzy sphere reports points at distance <= theta; the strict test is redone exactly.
-      Sphere sphere(Entry{ v, Index(i) }, m_theta, 0.);
+      Sphere sphere(Entry{ v, Index(0) }, m_theta, 0.);
       m_tree.search(boost::make_function_output_iterator(Collector{ this, &v, &scratch }), sphere);
     }
-    out.reserve(scratch.size());
+    std::size_t count = 0;
     for(const auto& s : scratch)
-      out.push_back(s.second);
+      count += m_group_size[s.second];
+    out.reserve(count);
+    for(const auto& s : scratch)
+    {
+      const Index first = m_group_first[s.second];
+      for(Index p = first; p < first + m_group_size[s.second]; ++p)
+        out.push_back(p);
+    }
   }
 
 private:
@@ -143,8 +262,10 @@ private:
   double m_theta;
   double m_squared_theta;
   Tree m_tree;
-  std::vector<Index> m_order;    // search position -> patch index
-  std::vector<Index> m_position; // patch index -> search position
+  std::vector<Index> m_order;       // search position -> patch index
+  std::vector<Index> m_position;    // patch index -> search position
+  std::vector<Index> m_group_first; // group -> search position of its first patch
+  std::vector<Index> m_group_size;  // group -> number of patches
 };
 
 } // namespace internal

@@ -1,15 +1,20 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMAL_HEIGHT_PIPELINE_H
-#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMAL_HEIGHT_PIPELINE_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_IMPROVED_PIPELINE_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_IMPROVED_PIPELINE_H
+
+#include <CGAL/license/Point_set_processing_3.h>
 
 #include <CGAL/Nonlocal_smoothing/statistics.h>
 #include <CGAL/Nonlocal_smoothing/internal/height_ring_descriptor.h>
+#include <CGAL/Nonlocal_smoothing/internal/indices.h>
+#include <CGAL/Nonlocal_smoothing/internal/iteration_statistics.h>
 #include <CGAL/Nonlocal_smoothing/internal/normal_height_update.h>
 #include <CGAL/Nonlocal_smoothing/internal/normal_noise_estimation.h>
 #include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/progress.h>
 #include <CGAL/Nonlocal_smoothing/internal/stopwatch.h>
 
 #include <CGAL/for_each.h>
@@ -23,31 +28,36 @@ namespace CGAL {
 namespace Nonlocal_smoothing {
 namespace internal {
 
-// Number of window points per patch point: the non-local mean draws its peers from the 5K nearest
-// points minus the own K (research/NOTES.md: 2K-5K windows measured; 5K minus the own patch is the
-// best at 1.5% noise and close to the best at 1%).
-constexpr unsigned int normal_height_window_factor = 5;
+// The improved variant's parameters, in the normalised frame (unit bounding-box diagonal).
+struct Improved_settings
+{
+  unsigned int k = 0;             // patch size K: the local fit, frame and descriptor
+  double radius = 0.;             // patch radius, 0 for none
+  unsigned int window = 0;        // peer window: peers are the window's points outside the own patch
+  unsigned int iterations = 2;
+  Normal_height_parameters update; // the update's weights (bandwidth, shrinkage, damping)
+};
 
-// One iteration of the MST-oriented, height-ring, normal-height filter (Frame_orientation::
-// MST_PROPAGATION, Descriptor::HEIGHT_RINGS, Update_rule::NORMAL_HEIGHT) on normalised positions.
+// One iteration of the improved filter (MST-oriented frames, height-ring descriptors, normal-height
+// update) on normalised positions.
 // No threshold to choose: the noise level is estimated on the current positions (so later
 // iterations, seeing less noise, move less) and every scale follows it.
 // `advance()` is called 3 times per point (frames and fits, descriptors, update) and stops the
 // iteration when it returns false; the function then returns false and `updated` is unspecified.
 // `peer_count[i]` receives the Kish effective number of peers of i, rounded.
 template <typename ConcurrencyTag, typename Advance>
-bool normal_height_iteration(const std::vector<Eigen::Vector3d>& positions, unsigned int k, double radius,
-                             Advance& advance, std::vector<Eigen::Vector3d>& updated,
-                             std::vector<std::size_t>& peer_count,
-                             CGAL::Nonlocal_smoothing::Stage_times& times,
-                             const Normal_height_parameters& user = Normal_height_parameters())
+bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Improved_settings& settings,
+                        Advance& advance, std::vector<Eigen::Vector3d>& updated,
+                        std::vector<std::size_t>& peer_count,
+                        CGAL::Nonlocal_smoothing::Stage_times& times)
 {
+  const unsigned int k = settings.k;
+  const double radius = settings.radius;
   Stopwatch watch;
   const std::size_t n = positions.size();
   const std::vector<Index> ids = iota_indices(n);
 
-  const unsigned int window_size =
-    (unsigned int)(std::min<std::size_t>(n, std::size_t(normal_height_window_factor) * k));
+  const unsigned int window_size = (unsigned int)(std::min<std::size_t>(n, settings.window));
   const Patches window = compute_patches<ConcurrencyTag>(positions, window_size, 0.);
   // Without a radius the patches are the window's nearest points: one KD-tree query per point.
   const Patches patches = (radius == 0. && k <= window_size) ? leading_patches(window, k)
@@ -76,7 +86,7 @@ bool normal_height_iteration(const std::vector<Eigen::Vector3d>& positions, unsi
   if(!go)
     return false;
 
-  Normal_height_parameters param = user;
+  Normal_height_parameters param = settings.update;
   param.residual_spread = residual_spread(fits);
   double sum = 0.;
   for(const Height_fit& f : fits)
@@ -105,9 +115,33 @@ bool normal_height_iteration(const std::vector<Eigen::Vector3d>& positions, unsi
   return !stopped;
 }
 
+// The improved filter: `settings.iterations` times `improved_iteration()`. Three units of progress
+// per point and iteration. Returns false, with `positions` unspecified, if the callback stopped it;
+// `unit` converts distances to the input's units.
+template <typename ConcurrencyTag>
+bool improved_pipeline(std::vector<Eigen::Vector3d>& positions, const Improved_settings& settings,
+                       Progress<ConcurrencyTag>& progress, double unit,
+                       CGAL::Nonlocal_smoothing::Statistics& stats)
+{
+  auto advance = [&progress]() { return progress.advance(); };
+  std::vector<Eigen::Vector3d> updated;
+  std::vector<std::size_t> peer_count;
+  for(unsigned int it = 0; it < settings.iterations; ++it)
+  {
+    CGAL::Nonlocal_smoothing::Iteration_statistics is;
+    if(!improved_iteration<ConcurrencyTag>(positions, settings, advance, updated, peer_count, is.times))
+      return false;
+    record_iteration(positions, updated, peer_count, unit, is);
+    positions.swap(updated);
+    stats.iterations.push_back(is);
+    ++stats.iterations_done;
+  }
+  return true;
+}
+
 } // namespace internal
 } // namespace Nonlocal_smoothing
 } // namespace CGAL
 /// \endcond
 
-#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMAL_HEIGHT_PIPELINE_H
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_IMPROVED_PIPELINE_H
