@@ -1,4 +1,6 @@
-// Smooths a CGAL::Point_set_3 read from a PLY file, keeping its other properties, and writes it.
+// The default call: smooths a CGAL::Point_set_3 read from a PLY file with the library's defaults
+// (the improved variant, 2 iterations, K from the number of points) and writes it back with all
+// its other properties.
 //   nonlocal_smooth_point_set_3_ply [input.ply [output.ply]]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
@@ -7,10 +9,10 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <string>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef CGAL::Point_set_3<Kernel::Point_3> Point_set;
-namespace NLP = CGAL::Nonlocal_smoothing::parameters;
 
 int main(int argc, char** argv)
 {
@@ -24,15 +26,14 @@ int main(int argc, char** argv)
     return EXIT_FAILURE;
   }
 
-  // K = 30 suits a few thousand points (the paper: K in [50, 150] for 20k-100k points);
-  // theta is measured where the cloud's bounding box has unit diagonal.
+  // No parameter to choose: the improved variant estimates the noise level from the points.
   const CGAL::Nonlocal_smoothing::Statistics stats =
-    CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(points,
-      NLP::combine(NLP::number_of_neighbors(30u), NLP::similarity_threshold(0.01),
-                   CGAL::parameters::number_of_iterations(1)));
+    CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(points);
 
-  std::cout << stats.number_of_points << " points, " << stats.mean_similar_patches()
-            << " similar patches per point on average, mean displacement " << stats.mean_displacement << std::endl;
+  std::cout << stats.number_of_points << " points, K = " << stats.number_of_neighbors
+            << ", peer window " << stats.peer_window_size << ", " << stats.iterations_done
+            << " iterations, mean displacement " << stats.mean_displacement
+            << " (bounding-box diagonal " << stats.bounding_box_diagonal << ")" << std::endl;
 
   if(!CGAL::IO::write_point_set(output, points))
   {

@@ -1,5 +1,7 @@
-// Smooths points stored with a colour in a std::vector, through a property map, reporting progress
-// with the callback and stopping after a time budget (the points are then left unchanged).
+// The paper's variant with its own parameters, on points stored with a colour in a std::vector and
+// accessed through a property map; the callback reports progress and can cancel the run, in which
+// case every point is left where it was. The example cancels a first run halfway (as a Cancel
+// button would), checks that nothing moved, then smooths for real.
 //   nonlocal_smooth_vector_with_callback [input.ply|xyz [output.ply|xyz]]
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/read_points.h>
@@ -12,6 +14,7 @@
 #include <cstdlib>
 #include <functional>
 #include <iostream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -20,7 +23,22 @@ typedef Kernel::Point_3 Point;
 typedef std::array<unsigned char, 3> Color;
 typedef std::pair<Point, Color> Point_with_color;
 typedef CGAL::First_of_pair_property_map<Point_with_color> Point_map;
+namespace NLS = CGAL::Nonlocal_smoothing;
 namespace NLP = CGAL::Nonlocal_smoothing::parameters;
+
+// The paper's variant: K = 30 suits a few thousand points (the paper uses K in [50, 150] for 20k to
+// 100k points); theta is measured where the cloud's bounding box has unit diagonal; two iterations
+// of scheme 2 (the second reuses the first iteration's similar patches).
+template <typename ConcurrencyTag>
+NLS::Statistics smooth(std::vector<Point_with_color>& points, const std::function<bool(double)>& callback)
+{
+  return CGAL::nonlocal_position_smooth_point_set<ConcurrencyTag>(points,
+    NLP::combine(CGAL::parameters::point_map(Point_map()).callback(callback).number_of_iterations(2),
+                 NLP::variant(NLS::Variant::PAPER),
+                 NLP::number_of_neighbors(30u),
+                 NLP::similarity_threshold(0.01),
+                 NLP::iteration_scheme(NLS::Iteration_scheme::REUSE_FIRST_SEARCH)));
+}
 
 int main(int argc, char** argv)
 {
@@ -36,28 +54,36 @@ int main(int argc, char** argv)
   for(std::size_t i = 0; i < points.size(); ++i) // tag each point: colours follow their points
     points[i].second = {{ (unsigned char)(i % 256), 128, 255 }};
 
+  // 1. A callback that cancels: it returns false once half of the work is done. Sequentially the
+  // callback runs in the computing thread, so the run stops exactly there; with Parallel_tag it runs
+  // on a thread of its own and the run stops shortly after.
+  const std::vector<Point_with_color> before = points;
+  const NLS::Statistics cancelled =
+    smooth<CGAL::Sequential_tag>(points, [](double advancement) { return advancement < 0.5; });
+  if(!cancelled.interrupted || points != before)
+  {
+    std::cerr << "Error: the cancelled run should have left every point unchanged" << std::endl;
+    return EXIT_FAILURE;
+  }
+  std::cout << "cancelled halfway: " << cancelled.iterations_done << " iterations kept, points unchanged" << std::endl;
+
+  // 2. A callback that prints the progress and gives up after a time budget.
   const auto start = std::chrono::steady_clock::now();
+  int last_tenth = -1;
   const std::function<bool(double)> progress = [&](double advancement)
   {
-    static int last = -1;
-    const int percent = int(advancement * 100);
-    if(percent / 10 != last / 10)
-      std::cerr << "\r" << percent << "%" << std::flush;
-    last = percent;
-    // Give up after a minute: returning false leaves every point where it was.
+    // With CGAL::Parallel_tag this runs on a thread of its own, one call at a time.
+    const int tenth = int(advancement * 10);
+    if(tenth != last_tenth)
+      std::cerr << "\r" << 10 * tenth << "%" << std::flush;
+    last_tenth = tenth;
     return std::chrono::steady_clock::now() - start < std::chrono::minutes(1);
   };
-
-  const CGAL::Nonlocal_smoothing::Statistics stats =
-    CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(points,
-      NLP::combine(CGAL::parameters::point_map(Point_map()).callback(progress).number_of_iterations(2),
-                   NLP::number_of_neighbors(30u),
-                   NLP::iteration_scheme(CGAL::Nonlocal_smoothing::Iteration_scheme::REUSE_FIRST_SEARCH)));
+  const NLS::Statistics stats = smooth<CGAL::Parallel_if_available_tag>(points, progress);
   std::cerr << std::endl;
-
   if(stats.interrupted)
   {
-    std::cerr << "interrupted: the points were left unchanged" << std::endl;
+    std::cerr << "interrupted after a minute: the points were left unchanged" << std::endl;
     return EXIT_FAILURE;
   }
   for(std::size_t it = 0; it < stats.iterations.size(); ++it)
