@@ -10,7 +10,7 @@ ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=${NONLOCAL_BUILD_DIR:-$ROOT/build}
 JOBS=${JOBS:-2}
 
-PACKAGES=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev
+PACKAGES=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev libboost-program-options-dev
           python3 python3-numpy python3-matplotlib)
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -4,6 +4,14 @@ add_library(nonlocal_support INTERFACE)
 target_include_directories(nonlocal_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nonlocal_support INTERFACE CGAL_nonlocal_smoothing)
 
+# The command-line options of the algorithm's parameters, shared by the tool and the benchmark
+# programs (smoothing_options.h); only they need Boost.Program_options.
+if(NONLOCAL_BUILD_TOOLS OR NONLOCAL_BUILD_BENCHMARKS)
+  find_package(Boost REQUIRED COMPONENTS program_options)
+  add_library(nonlocal_smoothing_options STATIC src/smoothing_options.cpp)
+  target_link_libraries(nonlocal_smoothing_options PUBLIC nonlocal_support Boost::program_options)
+endif()
+
 if(NONLOCAL_BUILD_TESTS)
   add_subdirectory(test)
 endif()

@@ -7,7 +7,8 @@ add_library(nonlocal_smooth_cli STATIC
   src/progress.cpp
   src/interrupt.cpp)
 target_include_directories(nonlocal_smooth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(nonlocal_smooth_cli PUBLIC CGAL::CGAL)
+# The algorithm's options are parsed by the code shared with the benchmark programs (support/).
+target_link_libraries(nonlocal_smooth_cli PUBLIC CGAL::CGAL nonlocal_smoothing_options)
 target_compile_definitions(nonlocal_smooth_cli PRIVATE NONLOCAL_SMOOTH_VERSION="${PROJECT_VERSION}")
 
 # The two instantiations of the algorithm are in separate files so that they compile in parallel.
@@ -16,7 +17,7 @@ add_executable(nonlocal_smooth
   src/smooth.cpp
   src/smooth_sequential.cpp
   src/smooth_parallel.cpp)
-target_link_libraries(nonlocal_smooth PRIVATE nonlocal_smooth_cli CGAL_nonlocal_smoothing)
+target_link_libraries(nonlocal_smooth PRIVATE nonlocal_smooth_cli CGAL_nonlocal_smoothing nonlocal_support)
 install(TARGETS nonlocal_smooth RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The main job's helpers (tools/main_job.sh): not installed.

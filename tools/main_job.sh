@@ -22,7 +22,7 @@ SEED=${NONLOCAL_SEED:-1}
 step() { printf '\n== %s\n' "$*"; }
 
 step "packages"
-PACKAGES=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev)
+PACKAGES=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev libboost-program-options-dev)
 missing=()
 for p in "${PACKAGES[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

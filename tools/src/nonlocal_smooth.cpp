@@ -24,6 +24,7 @@
 
 namespace T = nonlocal_smooth_tool;
 namespace NL = CGAL::Nonlocal_smoothing;
+namespace S = CGAL::Nonlocal_smoothing::support;
 
 namespace {
 
@@ -52,58 +53,6 @@ void warn(const T::Options& o, const std::string& message)
 {
   if(!o.quiet)
     std::cerr << "nonlocal_smooth: warning: " << message << std::endl;
-}
-
-T::Smoothing_settings settings_from(const T::Options& o)
-{
-  T::Smoothing_settings s;
-  s.neighbors = o.neighbors;
-  s.threshold = o.threshold;
-  s.radius = o.radius;
-  s.iterations = o.iterations;
-  if(o.scheme)
-    s.scheme = *o.scheme == 1 ? NL::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES : NL::Iteration_scheme::REUSE_FIRST_SEARCH;
-  s.max_similar = o.max_similar;
-  s.sequential = o.sequential;
-  s.threads = o.threads;
-
-  const bool overrides = o.descriptor || o.frame || o.update || o.descriptor_frame;
-  if(o.variant == std::string("default") && overrides)
-    throw T::Usage_error("--descriptor, --frame, --update and --descriptor-frame modify --variant paper or "
-                         "improved, not --variant default");
-  if((o.variant && *o.variant != "default") || overrides)
-  {
-    T::Smoothing_settings::Variant v = o.variant == std::string("improved") ? T::improved_variant() : T::paper_variant();
-    if(o.descriptor_frame)
-      v.descriptor_frame = *o.descriptor_frame == "principal-axes" ? NL::Descriptor_frame::PRINCIPAL_AXES
-                                                                   : NL::Descriptor_frame::INPUT_AXES;
-    if(o.descriptor)
-      v.descriptor = *o.descriptor == "rpca" ? NL::Descriptor::RPCA_SINGULAR_VALUES : NL::Descriptor::HEIGHT_RINGS;
-    if(o.frame)
-      v.frame = *o.frame == "octant-flips" ? NL::Frame_orientation::OCTANT_FLIPS : NL::Frame_orientation::MST_PROPAGATION;
-    if(o.update)
-      v.update = *o.update == "canonical-mean" ? NL::Update_rule::CANONICAL_MEAN : NL::Update_rule::NORMAL_HEIGHT;
-    s.variant = v;
-  }
-  return s;
-}
-
-std::string variant_name(const T::Smoothing_settings& s)
-{
-  if(!s.variant)
-    return "library default";
-  auto same = [&](const T::Smoothing_settings::Variant& v) {
-    return s.variant->descriptor == v.descriptor && s.variant->frame == v.frame && s.variant->update == v.update &&
-           s.variant->descriptor_frame == v.descriptor_frame;
-  };
-  if(same(T::paper_variant()))
-    return "paper";
-  if(same(T::improved_variant()))
-    return "improved";
-  return std::string(s.variant->descriptor == NL::Descriptor::RPCA_SINGULAR_VALUES ? "rpca" : "height-rings") + " / " +
-         (s.variant->frame == NL::Frame_orientation::OCTANT_FLIPS ? "octant-flips" : "mst") + " / " +
-         (s.variant->update == NL::Update_rule::CANONICAL_MEAN ? "canonical-mean" : "normal-height") + " / " +
-         (s.variant->descriptor_frame == NL::Descriptor_frame::PRINCIPAL_AXES ? "principal-axes" : "input-axes");
 }
 
 std::string directory_of(const std::string& path)
@@ -155,9 +104,10 @@ double seconds_since(std::chrono::steady_clock::time_point t)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-void print_summary(std::ostream& os, const T::Options& o, const T::Smoothing_settings& s, const NL::Statistics& st,
-                   double read_seconds, double write_seconds, double total_seconds)
+void print_summary(std::ostream& os, const T::Options& o, const NL::Statistics& st, double read_seconds,
+                   double write_seconds, double total_seconds)
 {
+  const T::Smoothing_options& s = o.smoothing;
   NL::Stage_times t;
   for(const NL::Iteration_statistics& it : st.iterations)
   {
@@ -175,30 +125,35 @@ void print_summary(std::ostream& os, const T::Options& o, const T::Smoothing_set
   else
     threads << "parallel";
 
+  // Each variant's own parameters only: the other variant's do not exist for it.
+  const bool paper = st.variant == NL::Variant::PAPER;
   os << std::setprecision(4);
   os << "nonlocal_smooth: " << o.input << " -> " << o.output << "\n"
-     << "  points                 " << st.number_of_points << "\n"
-     << "  parameters             K = " << st.number_of_neighbors;
-  // theta, the scheme and the cap belong to the paper's update rule; the other variant ignores them,
-  // so they are reported only where they act (and flagged when given to no effect).
-  const bool paper_rule = (s.variant ? s.variant->update : NL::default_update_rule) == NL::Update_rule::CANONICAL_MEAN;
-  if(paper_rule)
+     << "  points                 " << st.number_of_points;
+  if(st.number_of_distinct_points != st.number_of_points)
+    os << " (" << st.number_of_distinct_points << " distinct)";
+  os << "\n  parameters             K = " << st.number_of_neighbors;
+  if(paper)
     os << ", theta = " << st.similarity_threshold;
+  else
+    os << ", peer window = " << st.peer_window_size;
   os << ", iterations = " << st.iterations_done;
-  if(paper_rule)
+  if(paper)
     os << ", scheme = " << (s.scheme == NL::Iteration_scheme::REUSE_FIRST_SEARCH ? 2 : 1);
   if(s.radius && *s.radius > 0)
     os << ", radius = " << *s.radius;
-  if(paper_rule && s.max_similar && *s.max_similar > 0)
+  if(paper && s.max_similar && *s.max_similar > 0)
     os << ", max similar = " << *s.max_similar;
-  os << ", variant = " << variant_name(s) << ", " << threads.str() << "\n";
-  if(!paper_rule && (s.threshold || s.scheme || s.max_similar))
-    os << "  note                   --theta, --scheme and --max-similar apply to the paper's variant only; unused\n";
+  if(paper)
+    os << ", descriptor frame = " << S::descriptor_frame_name(s.descriptor_frame.value_or(NL::Descriptor_frame::PRINCIPAL_AXES));
+  os << ", variant = " << S::variant_name(st.variant) << (s.variant ? "" : " (default)") << ", " << threads.str() << "\n";
   os << std::fixed << std::setprecision(3)
      << "  time (s)               read " << read_seconds << ", neighbors " << t.neighbors << ", descriptors "
      << t.descriptors << ", frames " << t.frames << ", search index " << t.search_index << ", update " << t.update
      << ", write " << write_seconds << ", total " << total_seconds << "\n";
-  os << std::setprecision(1) << "  mean similar patches   ";
+  // The improved variant weighs peers rather than selecting similar patches: its count is the
+  // effective number of weighted peers.
+  os << std::setprecision(1) << (paper ? "  mean similar patches   " : "  mean weighted peers    ");
   for(std::size_t i = 0; i < st.iterations.size(); ++i)
     os << (i ? ", " : "") << st.iterations[i].mean_similar_patches << " (iteration " << i + 1 << ", min "
        << st.iterations[i].min_similar_patches << ", max " << st.iterations[i].max_similar_patches << ")";
@@ -222,7 +177,6 @@ int run(const std::vector<std::string>& args)
     std::cout << T::version_text() << std::endl;
     return 0;
   }
-  const T::Smoothing_settings settings = settings_from(o);
   check_paths(o);
   T::install_interrupt_handler();
 
@@ -254,11 +208,17 @@ int run(const std::vector<std::string>& args)
 
   if(points.size() == 0)
     throw Runtime_error("INPUT " + in_quotes(o.input) + " has no points");
-  const std::size_t k = settings.neighbors ? *settings.neighbors : T::default_number_of_neighbors(points.size());
+  const std::size_t k = o.smoothing.neighbors.value_or(NL::default_number_of_neighbors(points.size()));
   if(points.size() <= k)
     throw Runtime_error("INPUT " + in_quotes(o.input) + " has " + std::to_string(points.size()) +
                         (points.size() == 1 ? " point" : " points") + ", too few for K = " + std::to_string(k) + " (at least " + std::to_string(k + 1) +
                         " needed; lower --neighbors)");
+  // With K given, the options' check has compared it already; the default K is known only now.
+  if(o.smoothing.peer_window && *o.smoothing.peer_window < k)
+    throw T::Usage_error(o.smoothing.written.at("peer-window") + ": the window (" +
+                         std::to_string(*o.smoothing.peer_window) + ") must hold at least the K = " +
+                         std::to_string(k) + " points of a patch (the default K for " +
+                         std::to_string(points.size()) + " points)");
 
   // Smoothing.
   // Test hook: behave as if Ctrl-C was pressed as soon as the algorithm reports progress.
@@ -273,7 +233,7 @@ int run(const std::vector<std::string>& args)
   NL::Statistics stats;
   try
   {
-    stats = T::smooth(points, settings, callback);
+    stats = T::smooth(points, o.smoothing, callback);
   }
   catch(const std::invalid_argument& e)
   {
@@ -316,7 +276,7 @@ int run(const std::vector<std::string>& args)
   const double write_seconds = seconds_since(write_start);
 
   if(!o.quiet)
-    print_summary(std::cout, o, settings, stats, read_seconds, write_seconds, seconds_since(start));
+    print_summary(std::cout, o, stats, read_seconds, write_seconds, seconds_since(start));
   return 0;
 }
 

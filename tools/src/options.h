@@ -4,45 +4,25 @@
 #ifndef CGAL_NONLOCAL_SMOOTH_TOOL_OPTIONS_H
 #define CGAL_NONLOCAL_SMOOTH_TOOL_OPTIONS_H
 
-#include <cstddef>
-#include <optional>
-#include <stdexcept>
+#include <CGAL/Nonlocal_smoothing/support/smoothing_options.h>
+
 #include <string>
 #include <vector>
 
 namespace nonlocal_smooth_tool {
 
 // A mistake on the command line: the tool prints the message and exits with code 2.
-struct Usage_error : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
+using Usage_error = CGAL::Nonlocal_smoothing::support::Option_error;
 
 enum class Ply_encoding { FOLLOW_INPUT, BINARY, ASCII };
 
-// Values the user did not give stay empty, so that the library's own defaults apply.
 struct Options
 {
   std::string input;
   std::string output;
 
-  std::optional<std::size_t> neighbors;
-  std::optional<double> threshold;
-  std::optional<double> radius;
-  std::optional<unsigned int> iterations;
-  std::optional<int> scheme;                  // 1 or 2
-  std::optional<std::size_t> max_similar;     // 0 = no cap
-
-  // "default" = whatever the library defaults to; "paper" = the paper's choices; "improved" = the
-  // sign-aware pipeline (oriented frames, height rings, normal-height update).
-  std::optional<std::string> variant;        // empty = not given
-  std::optional<std::string> descriptor;      // rpca | height-rings
-  std::optional<std::string> frame;           // octant-flips | mst
-  std::optional<std::string> update;          // canonical-mean | normal-height
-  std::optional<std::string> descriptor_frame; // principal-axes | input-axes
-
-  bool sequential = false;
-  std::optional<unsigned int> threads;
+  // The algorithm's parameters and how to run it, shared with the benchmark programs.
+  CGAL::Nonlocal_smoothing::support::Smoothing_options smoothing;
 
   Ply_encoding ply_encoding = Ply_encoding::FOLLOW_INPUT;
   bool in_place = false;

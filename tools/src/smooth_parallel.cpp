@@ -14,13 +14,13 @@ bool parallel_available()
 #endif
 }
 
-CGAL::Nonlocal_smoothing::Statistics smooth_parallel(Point_set& points, const Smoothing_settings& settings,
+CGAL::Nonlocal_smoothing::Statistics smooth_parallel(Point_set& points, const Smoothing_options& options,
                                                      const std::function<bool(double)>& callback)
 {
 #ifdef CGAL_LINKED_WITH_TBB
-  return smooth_with<CGAL::Parallel_tag>(points, settings, callback);
+  return smooth_with<CGAL::Parallel_tag>(points, options, callback);
 #else
-  return smooth_sequential(points, settings, callback);
+  return smooth_sequential(points, options, callback);
 #endif
 }
 

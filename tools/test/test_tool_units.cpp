@@ -370,29 +370,49 @@ std::string usage_error(const std::vector<std::string>& args)
 
 void test_options()
 {
+  namespace NL = CGAL::Nonlocal_smoothing;
   T::Options o = T::parse_options({"in.ply", "out.ply"});
-  NL_CHECK(o.input == "in.ply" && o.output == "out.ply" && !o.neighbors && !o.threshold && !o.variant);
+  NL_CHECK(o.input == "in.ply" && o.output == "out.ply" && !o.smoothing.neighbors && !o.smoothing.threshold &&
+           !o.smoothing.variant && o.smoothing.chosen_variant() == NL::default_variant);
   o = T::parse_options({"-k", "30", "--theta=0.05", "in.xyz", "--iterations", "2", "--scheme", "2", "out.off",
                         "--max-similar", "100", "--threads", "2", "--variant", "paper", "--ascii", "--force", "-q",
-                        "--radius", "0.5", "--descriptor", "height-rings", "--frame", "mst", "--update", "normal-height"});
-  NL_CHECK(o.neighbors == std::size_t(30) && o.threshold == 0.05 && o.iterations == 2u && o.scheme == 2);
-  NL_CHECK(o.max_similar == std::size_t(100) && o.threads == 2u && o.variant == std::string("paper"));
-  NL_CHECK(o.ply_encoding == T::Ply_encoding::ASCII && o.force && o.quiet && o.radius == 0.5);
-  NL_CHECK(o.descriptor == std::string("height-rings") && o.frame == std::string("mst") && o.update == std::string("normal-height"));
+                        "--radius", "0.5", "--descriptor-frame", "input-axes"});
+  const CGAL::Nonlocal_smoothing::support::Smoothing_options& s = o.smoothing;
+  NL_CHECK(s.neighbors == 30u && s.threshold == 0.05 && s.iterations == 2u &&
+           s.scheme == NL::Iteration_scheme::REUSE_FIRST_SEARCH);
+  NL_CHECK(s.max_similar == std::size_t(100) && s.threads == 2u && s.variant == NL::Variant::PAPER);
+  NL_CHECK(s.descriptor_frame == NL::Descriptor_frame::INPUT_AXES && s.radius == 0.5 && !s.sequential);
+  NL_CHECK(o.ply_encoding == T::Ply_encoding::ASCII && o.force && o.quiet);
+  o = T::parse_options({"a.ply", "b.ply", "--variant=improved", "--peer-window", "40", "-n3", "-k", "8", "-k", "10"});
+  NL_CHECK(o.smoothing.variant == NL::Variant::IMPROVED && o.smoothing.peer_window == 40u &&
+           o.smoothing.iterations == 3u && o.smoothing.neighbors == 10u);   // the last -k wins
+  NL_CHECK(!T::parse_options({"a.ply", "b.ply", "--variant", "paper", "--variant", "default"}).smoothing.variant);
+  NL_CHECK(T::parse_options({"a.ply", "b.ply", "--sequential", "-qk", "12"}).smoothing.neighbors == 12u);
   o = T::parse_options({"--in-place", "in.ply"});
   NL_CHECK(o.in_place && o.output == "in.ply");
   NL_CHECK(T::parse_options({"--help"}).help && T::parse_options({"-V"}).version);
   NL_CHECK(T::parse_options({"--", "-odd.ply", "out.ply"}).input == "-odd.ply");
+  NL_CHECK(T::parse_options({"-", "out.ply"}).input == "-");
 
   NL_CHECK(contains(usage_error({}), "missing INPUT"));
   NL_CHECK(contains(usage_error({"in.ply"}), "missing OUTPUT"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "c.ply"}), "too many"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--bogus"}), "unknown option '--bogus'"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--bogus=1"}), "unknown option '--bogus' (see --help)"));
+  // Removed options, and no abbreviation that would turn one into another (--descriptor-frame).
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--descriptor", "rpca"}), "unknown option '--descriptor'"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--frame", "mst"}), "unknown option '--frame'"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--update", "normal-height"}), "unknown option '--update'"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--neighb", "30"}), "unknown option '--neighb'"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-k"}), "-k: missing value"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--neighbors"}), "--neighbors: missing value"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-qk"}), "-k: missing value"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--theta="}), "--theta: missing value"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "abc"}), "-k: expected an integer"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "-5"}), "expected an integer"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "2"}), "expected an integer in [3,"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "99999999999999999999999"}), "expected an integer"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--neighbors=2"}), "--neighbors: expected an integer in [3,"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--theta", "0"}), "--theta: expected a number > 0"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--theta", "nan"}), "expected a number"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--theta", "0.1x"}), "expected a number"));
@@ -400,15 +420,47 @@ void test_options()
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--radius", "-1"}), "--radius: expected a number >= 0"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--iterations", "0"}), "--iterations: expected an integer in [1, 100]"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--scheme", "3"}), "--scheme"));
-  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--variant", "best"}), "one of paper|improved|default"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--peer-window", "x"}), "--peer-window: expected an integer"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--variant", "best"}), "--variant: expected one of improved|paper|default, got 'best'"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--descriptor-frame", "z"}), "one of principal-axes|input-axes"));
-  NL_CHECK(T::parse_options({"a.ply", "b.ply", "--descriptor-frame=input-axes"}).descriptor_frame == std::string("input-axes"));
+
+  // An option of the other variant: the library would throw; the tool says so before reading.
+  const std::string not_improved = "applies to the paper's variant only, not to the improved one";
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--theta", "0.1"}), "--theta " + not_improved + " (the default)"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--variant", "improved", "--threshold", "0.1"}),
+                    "--threshold " + not_improved));
+  NL_CHECK(!contains(usage_error({"a.ply", "b.ply", "--variant", "improved", "--theta", "0.1"}), "(the default)"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--variant", "default", "--scheme", "2"}), "--scheme " + not_improved));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--max-similar", "5"}), "--max-similar " + not_improved));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--descriptor-frame=input-axes"}), "--descriptor-frame " + not_improved));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--variant", "paper", "--peer-window", "50"}),
+                    "--peer-window applies to the improved variant only, not to the paper's"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "20", "--peer-window", "19"}), "must hold at least the K = 20"));
+  NL_CHECK(T::parse_options({"a.ply", "b.ply", "-k", "20", "--peer-window", "20"}).smoothing.peer_window == 20u);
+  NL_CHECK(T::parse_options({"--help", "--theta", "1"}).help);   // --help answers before the checks
+
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--threads", "0"}), "--threads"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--threads", "2", "--sequential"}), "exclude"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--binary", "--ascii"}), "exclude"));
+  NL_CHECK(T::parse_options({"a.ply", "b.ply", "--binary", "--binary"}).ply_encoding == T::Ply_encoding::BINARY);
   NL_CHECK(contains(usage_error({"a.ply", "--in-place", "--force"}), "exclude"));
-  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--force=yes"}), "takes no value"));
-  NL_CHECK(contains(T::usage_text(), "--neighbors") && contains(T::version_text(), "nonlocal_smooth"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--force=yes"}), "--force takes no value"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--sequential=1"}), "--sequential takes no value"));
+
+  // --help: the default (improved) algorithm and its options first, then the paper's.
+  const std::string help = T::usage_text();
+  for(const char* option : {"--neighbors", "--iterations", "--radius", "--variant", "--peer-window", "--theta",
+                            "--threshold", "--scheme", "--max-similar", "--descriptor-frame", "--threads",
+                            "--sequential", "--binary", "--ascii", "--force", "--in-place", "--quiet", "--help",
+                            "--version"})
+    NL_CHECK(contains(help, option));
+  NL_CHECK(!contains(help, "--descriptor ") && !contains(help, "--frame") && !contains(help, "--update"));
+  NL_CHECK(help.find("The default, improved, algorithm") < help.find("--variant paper selects"));
+  NL_CHECK(help.find("Improved variant (the default)") < help.find("Paper's variant (--variant paper)"));
+  NL_CHECK(help.find("Improved variant (the default)") < help.find("--peer-window") &&
+           help.find("--peer-window") < help.find("Paper's variant (--variant paper)") &&
+           help.find("Paper's variant (--variant paper)") < help.find("--theta"));
+  NL_CHECK(contains(T::version_text(), "nonlocal_smooth"));
 }
 
 void test_progress()
