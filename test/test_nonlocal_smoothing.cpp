@@ -1,5 +1,6 @@
-// The whole filter: point types and property maps, kernels, sequential == parallel to the bit,
-// equivariance, iteration schemes, the cap, the callback and bad input.
+// The whole filter, both variants: point types and property maps, kernels, equivariance, iteration
+// schemes, the cap, the callback, repeated points, the per-variant parameters and bad input.
+// Sequential == parallel to the bit is test_sequential_equals_parallel.cpp.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Point_set_3.h>
@@ -8,7 +9,10 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
@@ -57,7 +61,7 @@ static std::vector<Point> smoothed(std::vector<Point> pts, const Params& np)
 
 // The paper's variant and the improved one (the default).
 static const auto paper = NLP::combine(NLP::number_of_neighbors(20u), NLP::similarity_threshold(0.02),
-                                       NLP::update_rule(NL::Update_rule::CANONICAL_MEAN));
+                                       NLP::variant(NL::Variant::PAPER));
 static const auto improved = NLP::number_of_neighbors(20u);
 
 static void quality_and_statistics()
@@ -82,25 +86,10 @@ static void quality_and_statistics()
   NL_CHECK(std::abs(st.mean_displacement - it.mean_displacement) < 1e-9);
 }
 
-template <typename NP>
-static void sequential_equals_parallel(const NP& base)
-{
-  const std::vector<Point> pts = noisy_sphere(2500, 0.02, 2);
-  for(auto scheme : { NL::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES, NL::Iteration_scheme::REUSE_FIRST_SEARCH })
-  {
-    const auto np = NLP::combine(base, NLP::iteration_scheme(scheme).number_of_iterations(2u));
-    std::vector<Point> a = pts, b = pts;
-    CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(a, np);
-    CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(b, np);
-    bool same = true;
-    for(std::size_t i = 0; i < a.size(); ++i)
-      same = same && a[i] == b[i];
-    NL_CHECK(same);
-  }
-}
-
-template <typename NP>
-static void equivariance(const NP& base)
+// `rescaled(ratio)`: the parameters for the same cloud with a bounding-box diagonal `1 / ratio` times
+// as long (only the paper's theta is measured in that unit).
+template <typename NP, typename Rescaled>
+static void equivariance(const NP& base, const Rescaled& rescaled)
 {
   const std::vector<Point> pts = noisy_sphere(2000, 0.02, 3);
   const std::vector<Point> ref = smoothed(pts, base);
@@ -126,9 +115,10 @@ static void equivariance(const NP& base)
   check_map([](const Point& p) { return Point(p.x() * 1e-3, p.y() * 1e-3, p.z() * 1e-3); }, 1e-3, 1e-6, "scale");
   check_map([](const Point& p) { return Point(p.x() * 4e4 - 3., p.y() * 4e4 + 2., p.z() * 4e4); }, 4e4, 1e-6, "both");
 
-  // Rotation: the bounding box changes, hence the unit of theta; with theta rescaled so that the
-  // absolute threshold is the same, descriptors (RPCA in principal axes), similar sets and flips
-  // (intrinsically signed frames) are the same, so results agree to rounding.
+  // Rotation: the bounding box changes, hence the unit of the paper's theta; with theta rescaled so
+  // that the absolute threshold is the same, descriptors (RPCA in principal axes), similar sets and
+  // flips (intrinsically signed frames) are the same, so results agree to rounding. The improved
+  // variant has no threshold: its scales follow the estimated noise.
   const Eigen::Matrix3d r = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1., -2., 0.5).normalized()).toRotationMatrix();
   auto rotate = [&](const Point& p) { const Eigen::Vector3d q = r * Eigen::Vector3d(p.x(), p.y(), p.z());
                                       return Point(q.x(), q.y(), q.z()); };
@@ -140,7 +130,7 @@ static void equivariance(const NP& base)
     return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) + CGAL::square(b.zmax() - b.zmin()));
   };
   const double ratio = diagonal(pts) / diagonal(rotated);
-  const std::vector<Point> rot_out = smoothed(rotated, NLP::combine(base, NLP::similarity_threshold(0.02 * ratio)));
+  const std::vector<Point> rot_out = smoothed(rotated, rescaled(ratio));
   std::vector<double> err;
   for(std::size_t i = 0; i < pts.size(); ++i)
     err.push_back(std::sqrt(CGAL::squared_distance(rot_out[i], rotate(ref[i]))) / diag);
@@ -260,6 +250,24 @@ static void callback_and_interruption(const NP& base)
     NL_CHECK(st.interrupted && st.iterations_done == 0);
     NL_CHECK(max_distance(b, pts) == 0.);
   }
+
+  // A callback given as a temporary inside a pack built by combine(), capturing more than the small
+  // buffer of std::function (so that its state is on the heap): the function must keep its own copy
+  // for the whole run (a reference into the pack would dangle and crash here).
+  for(int parallel = 0; parallel < 2; ++parallel)
+  {
+    std::vector<Point> c = pts;
+    std::array<double, 8> payload{{1, 2, 3, 4, 5, 6, 7, 8}};
+    std::size_t calls = 0;
+    std::size_t* counter = &calls;
+    const auto np = NLP::combine(base, CGAL::parameters::callback(std::function<bool(double)>(
+      [payload, counter](double x) { ++*counter; return payload[7] == 8. && x >= 0.; })));
+    const NL::Statistics st = parallel
+      ? CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(c, np)
+      : CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(c, np);
+    NL_CHECK(!st.interrupted && st.iterations_done >= 1 && calls > 0);
+    NL_CHECK(max_distance(c, pts) > 0.);
+  }
 }
 
 template <typename NP>
@@ -271,9 +279,6 @@ static void bad_input(const NP& base)
   NL_CHECK_THROWS(run(empty, base));
   NL_CHECK_THROWS(run(std::vector<Point>(pts.begin(), pts.begin() + 20), base)); // n <= K
   NL_CHECK_THROWS(run(pts, NLP::number_of_neighbors(2u)));
-  NL_CHECK_THROWS(run(pts, NLP::similarity_threshold(0.)));
-  NL_CHECK_THROWS(run(pts, NLP::similarity_threshold(-1.)));
-  NL_CHECK_THROWS(run(pts, NLP::similarity_threshold(std::nan(""))));
   NL_CHECK_THROWS(run(pts, NLP::combine(base, CGAL::parameters::number_of_iterations(0u))));
   NL_CHECK_THROWS(run(pts, NLP::combine(base, CGAL::parameters::neighbor_radius(-1.))));
   std::vector<Point> nan_pts = pts, inf_pts = pts;
@@ -287,18 +292,12 @@ static void bad_input(const NP& base)
   try { CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(kept, base); } catch(const std::invalid_argument&) {}
   NL_CHECK(kept[0] == nan_pts[0] && kept[99] == nan_pts[99]);
 
-  // Duplicates (here every point 4 times, and a few repeated 30 times) are fine and give finite output.
-  std::vector<Point> dup;
-  for(const Point& p : pts)
-    for(int c = 0; c < 4; ++c)
-      dup.push_back(p);
-  for(int c = 0; c < 30; ++c)
-    dup.push_back(pts[0]);
-  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(dup, base);
-  bool finite = true;
-  for(const Point& p : dup)
-    finite = finite && std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
-  NL_CHECK(finite);
+  // Fewer distinct points than K + 1, however many copies: an error naming distinct points.
+  std::vector<Point> few;
+  for(int c = 0; c < 10; ++c)
+    few.insert(few.end(), pts.begin(), pts.begin() + 20);
+  try { run(few, base); NL_CHECK(false); }
+  catch(const std::invalid_argument& e) { NL_CHECK(std::string(e.what()).find("distinct") != std::string::npos); }
 
   // A flat cloud (all points in a plane) is a legal, degenerate input: output stays finite and flat.
   std::vector<Point> flat;
@@ -312,9 +311,38 @@ static void bad_input(const NP& base)
   NL_CHECK(zmax < 1e-9);
 }
 
-// The default call (the improved variant, no parameter) denoises, and the variant's components
-// cannot be mixed with the paper's.
-static void improved_variant()
+// Repeated positions are smoothed once: every copy gets the result of its position, which is the
+// result of the cloud without the copies (the bounding box and the distinct points are the same).
+template <typename NP>
+static void repeated_points(const NP& base)
+{
+  const std::vector<Point> pts = noisy_sphere(600, 0.02, 9);
+  std::vector<Point> dup;
+  std::vector<std::size_t> source;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+    for(std::size_t c = 0; c < 1 + i % 4; ++c)
+    {
+      dup.push_back(pts[i]);
+      source.push_back(i);
+    }
+  for(int c = 0; c < 300; ++c)
+  {
+    dup.push_back(pts[5]);
+    source.push_back(5);
+  }
+  const std::vector<Point> ref = smoothed(pts, base);
+  std::vector<Point> out = dup;
+  const NL::Statistics st = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(out, base);
+  NL_CHECK(st.number_of_points == dup.size() && st.number_of_distinct_points == pts.size());
+  bool same = true;
+  for(std::size_t j = 0; j < dup.size(); ++j)
+    same = same && out[j] == ref[source[j]];
+  NL_CHECK(same);
+}
+
+// The default call runs the improved variant and denoises; parameters of the other variant are
+// rejected by name; the improved variant's peer window is a parameter.
+static void variants_and_their_parameters()
 {
   std::vector<Point> pts = noisy_sphere(3000, 0.02, 8);
   const double before = sphere_error(pts);
@@ -323,39 +351,70 @@ static void improved_variant()
   std::cout << "default call: sphere error " << before << " -> " << sphere_error(a) << ", iterations "
             << st.iterations_done << std::endl;
   NL_CHECK(sphere_error(a) < 0.75 * before);
-  NL_CHECK(st.iterations_done == 2 && st.number_of_neighbors == 50);
+  NL_CHECK(st.variant == NL::Variant::IMPROVED && st.iterations_done == 2 && st.number_of_neighbors == 50);
+  NL_CHECK(st.peer_window_size == 250 && st.similarity_threshold == 0.);
+
   std::vector<Point> b = pts;
-  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(b, NLP::combine(
-    NLP::update_rule(NL::Update_rule::NORMAL_HEIGHT), NLP::descriptor(NL::Descriptor::HEIGHT_RINGS),
-    NLP::frame_orientation(NL::Frame_orientation::MST_PROPAGATION)));
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(b, NLP::combine(
+    NLP::variant(NL::Variant::IMPROVED), NLP::peer_window_size(250u), CGAL::parameters::number_of_iterations(2u)));
   NL_CHECK(max_distance(a, b) == 0.);
-  // Choosing one paper component selects the paper's pipeline.
-  std::vector<Point> c = pts, d = pts;
-  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(c, NLP::descriptor(NL::Descriptor::RPCA_SINGULAR_VALUES));
-  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(d, NLP::update_rule(NL::Update_rule::CANONICAL_MEAN));
-  NL_CHECK(max_distance(c, d) == 0. && max_distance(c, a) > 0.);
-  std::vector<Point> e = pts;
-  NL_CHECK_THROWS(CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(e, NLP::combine(
-    NLP::update_rule(NL::Update_rule::NORMAL_HEIGHT), NLP::descriptor(NL::Descriptor::RPCA_SINGULAR_VALUES))));
-  NL_CHECK(max_distance(e, pts) == 0.);
+  std::vector<Point> c = pts;
+  const NL::Statistics sp = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(c, NLP::variant(NL::Variant::PAPER));
+  NL_CHECK(sp.variant == NL::Variant::PAPER && sp.iterations_done == 1 && max_distance(c, a) > 0.);
+  NL_CHECK(sp.similarity_threshold == NL::default_similarity_threshold && sp.peer_window_size == 0);
+  std::vector<Point> d = pts;
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(d, NLP::peer_window_size(100u));
+  NL_CHECK(max_distance(d, a) > 0. && sphere_error(d) < 0.75 * before);
+
+  // Each parameter of the other variant is rejected with a message naming it; the points stay.
+  auto rejected = [&](auto np, const std::string& name)
+  {
+    std::vector<Point> e = pts;
+    try
+    {
+      CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(e, np);
+      NL_CHECK(false);
+    }
+    catch(const std::invalid_argument& error)
+    {
+      const std::string what = error.what();
+      std::cout << "rejected: " << what << std::endl;
+      NL_CHECK(what.find(name) != std::string::npos);
+    }
+    NL_CHECK(max_distance(e, pts) == 0.);
+  };
+  rejected(NLP::similarity_threshold(0.01), "similarity_threshold");
+  rejected(NLP::iteration_scheme(NL::Iteration_scheme::REUSE_FIRST_SEARCH), "iteration_scheme");
+  rejected(NLP::maximum_similar_patches(std::size_t(10)), "maximum_similar_patches");
+  rejected(NLP::rpca_traits(CGAL::Eigen_rpca_traits()), "rpca_traits");
+  rejected(NLP::descriptor_frame(NL::Descriptor_frame::INPUT_AXES), "descriptor_frame");
+  rejected(NLP::combine(NLP::variant(NL::Variant::IMPROVED), NLP::similarity_threshold(0.01)), "similarity_threshold");
+  rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::peer_window_size(200u)), "peer_window_size");
+  rejected(NLP::combine(NLP::number_of_neighbors(30u), NLP::peer_window_size(29u)), "peer_window_size");
+  rejected(NLP::variant(NL::Variant(7)), "variant");
+  rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::similarity_threshold(0.)), "similarity_threshold");
+  rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::similarity_threshold(-1.)), "similarity_threshold");
+  rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::similarity_threshold(std::nan(""))), "similarity_threshold");
+  rejected(NLP::combine(NLP::variant(NL::Variant::PAPER),
+                        NLP::iteration_scheme(NL::Iteration_scheme(5))), "iteration_scheme");
 }
 
 int main()
 {
   quality_and_statistics();
   schemes_and_cap();
+  variants_and_their_parameters();
   std::cout << "-- the paper's variant" << std::endl;
-  sequential_equals_parallel(paper);
-  equivariance(paper);
+  equivariance(paper, [](double ratio) { return NLP::combine(paper, NLP::similarity_threshold(0.02 * ratio)); });
   point_types_and_kernels(paper);
   callback_and_interruption(paper);
   bad_input(paper);
+  repeated_points(paper);
   std::cout << "-- the improved variant" << std::endl;
-  improved_variant();
-  sequential_equals_parallel(improved);
-  equivariance(improved);
+  equivariance(improved, [](double) { return improved; });
   point_types_and_kernels(improved);
   callback_and_interruption(improved);
   bad_input(improved);
+  repeated_points(improved);
   return nonlocal_test_result();
 }

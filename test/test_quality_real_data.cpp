@@ -38,7 +38,7 @@ int main()
     std::vector<S::Point_3> filtered = noisy;
     const auto stats = CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(filtered,
       NLP::combine(NLP::number_of_neighbors(50u), NLP::similarity_threshold(0.01),
-                   NLP::update_rule(CGAL::Nonlocal_smoothing::Update_rule::CANONICAL_MEAN)));
+                   NLP::variant(CGAL::Nonlocal_smoothing::Variant::PAPER)));
     std::vector<S::Point_3> improved = noisy;
     CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(improved);
     const S::Scores before = S::evaluate(clean, mesh, noisy);

@@ -125,7 +125,7 @@ int main()
     cloud.emplace_back(p.x(), p.y(), p.z());
   CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(cloud, NLP::combine(
     NLP::number_of_neighbors(k), NLP::similarity_threshold(theta),
-    NLP::update_rule(CGAL::Nonlocal_smoothing::Update_rule::CANONICAL_MEAN),
+    NLP::variant(CGAL::Nonlocal_smoothing::Variant::PAPER),
     NLP::descriptor_frame(CGAL::Nonlocal_smoothing::Descriptor_frame::INPUT_AXES)));
   double worst_clean = 0., worst_tied = 0.;
   for(std::size_t i = 0; i < n; ++i)

@@ -62,19 +62,29 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
 /**
    \ingroup PkgNonlocalSmoothingRef
 
-   Removes noise from `points` while keeping sharp features, from point positions only, with the
-   non-local filter of Wang, Jiang, Lu and Wang, *Rethinking Point Cloud Filtering: A Non-Local Position
-   Based Approach*.
+   Removes noise from `points` while keeping sharp features, from point positions only (no normals),
+   with a non-local position filter: a point is corrected with what similar patches elsewhere in the
+   cloud say about their own noise.
 
-   Every point and its \f$K\f$ nearest neighbours form a patch; its descriptor is the vector of singular
-   values of the low-rank part of the patch's robust PCA. All patches whose descriptors lie closer than
-   \f$\theta\f$ are *similar*. Each similar patch is mapped to the canonical (eigen) frame of its covariance,
-   flipped by the axis reflection that best aligns it with the query patch (octant sub-patch PCA test),
-   and the point moves to the mean of the aligned central points, mapped back to the query's frame.
-   See the user manual for the choices this implementation makes where the paper is silent.
+   Two variants share the patches (a point and its \f$K\f$ nearest neighbours) and the parameter
+   interface; `variant` chooses:
+   - `Variant::IMPROVED` (the default): the patches' PCA frames are oriented consistently by
+     minimum-spanning-tree propagation, every patch gets a local quadric fit and a sign-aware
+     height-ring descriptor, and each point moves along its normal to its fitted height, corrected by
+     the descriptor-weighted mean fit residual of the peer patches found among its
+     `peer_window_size` nearest points. The noise level is estimated from the data, so that no
+     threshold needs to be chosen.
+   - `Variant::PAPER`: the filter of Wang, Jiang, Lu and Wang, *Rethinking Point Cloud Filtering: A
+     Non-Local Position Based Approach*. A patch's descriptor is the vector of singular values of the
+     low-rank part of its robust PCA; the patches whose descriptors lie closer than \f$\theta\f$ are
+     similar; each is mapped to the canonical frame of its covariance, flipped by the axis reflection
+     that best aligns it with the query patch (octant sub-patch PCA test), and the point moves to the
+     mean of the aligned central points, mapped back to the query's frame.
 
-   The result does not depend on the position or scale of the input: \f$\theta\f$ is measured in the frame
-   where the input's bounding box is centred at the origin with unit diagonal.
+   A parameter that the chosen variant does not use is rejected. Points at exactly the same position
+   are smoothed once and all get the same result. The result does not depend on the position or scale
+   of the input: the filter works in the frame where the input's bounding box is centred at the
+   origin with unit diagonal. See the user manual for the design choices and measurements.
    As this method relocates the points, it should not be called on containers sorted w.r.t. point locations.
 
    \tparam ConcurrencyTag enables sequential versus parallel algorithm. Possible values are `Sequential_tag`,
@@ -94,71 +104,69 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
                       of the iterator of `PointRange` and whose value type is `geom_traits::Point_3`}
        \cgalParamDefault{`CGAL::Identity_property_map<geom_traits::Point_3>`}
      \cgalParamNEnd
+     \cgalParamNBegin{variant}
+       \cgalParamDescription{the filter that runs; `CGAL::Nonlocal_smoothing::parameters::variant()`}
+       \cgalParamType{`CGAL::Nonlocal_smoothing::Variant`}
+       \cgalParamDefault{`Variant::IMPROVED`}
+     \cgalParamNEnd
      \cgalParamNBegin{number_of_neighbors}
-       \cgalParamDescription{the patch size \f$K\f$ (the point itself included);
+       \cgalParamDescription{both variants: the patch size \f$K\f$ (the point itself included);
                              `CGAL::Nonlocal_smoothing::parameters::number_of_neighbors()`}
        \cgalParamType{unsigned int}
-       \cgalParamDefault{from the paper's guidance: 50 below 20k points, 80 below 40k, 100 below 80k, 120 above}
-       \cgalParamExtra{\f$K \geq 3\f$ and the range must hold more than \f$K\f$ points.}
+       \cgalParamDefault{`CGAL::Nonlocal_smoothing::default_number_of_neighbors()` of the number of distinct
+                         points: 50 below 20k points, 80 below 40k, 100 below 80k, 120 above (the paper's guidance)}
+       \cgalParamExtra{\f$K \geq 3\f$ and the range must hold more than \f$K\f$ distinct points.}
      \cgalParamNEnd
      \cgalParamNBegin{neighbor_radius}
-       \cgalParamDescription{the spherical neighborhood radius, in the units of the input}
+       \cgalParamDescription{both variants: the spherical neighborhood radius, in the units of the input}
        \cgalParamType{floating scalar value}
        \cgalParamDefault{`0` (no limit)}
        \cgalParamExtra{If provided, a patch is the points within this radius, at most \f$K\f$ of them,
                        as in `CGAL::jet_smooth_point_set()`.}
      \cgalParamNEnd
+     \cgalParamNBegin{number_of_iterations}
+       \cgalParamDescription{both variants: the number of iterations}
+       \cgalParamType{unsigned int}
+       \cgalParamDefault{`CGAL::Nonlocal_smoothing::default_number_of_iterations()`: `2` with the improved variant,
+                         `1` with the paper's}
+     \cgalParamNEnd
+     \cgalParamNBegin{peer_window_size}
+       \cgalParamDescription{improved variant only: the number of nearest points among which a patch's peers
+                             are found (its own \f$K\f$ points excluded);
+                             `CGAL::Nonlocal_smoothing::parameters::peer_window_size()`}
+       \cgalParamType{unsigned int}
+       \cgalParamDefault{`CGAL::Nonlocal_smoothing::default_peer_window_size()`: \f$5K\f$}
+       \cgalParamExtra{At least \f$K\f$; memory and time grow linearly with it.}
+     \cgalParamNEnd
      \cgalParamNBegin{similarity_threshold}
-       \cgalParamDescription{the threshold \f$\theta\f$ on the Euclidean distance between descriptors,
-                             in the frame where the input's bounding box has unit diagonal;
+       \cgalParamDescription{paper's variant only: the threshold \f$\theta\f$ on the Euclidean distance between
+                             descriptors, in the frame where the input's bounding box has unit diagonal;
                              `CGAL::Nonlocal_smoothing::parameters::similarity_threshold()`}
        \cgalParamType{double}
        \cgalParamDefault{`0.01`: about 700 to 1000 similar patches per point on 10k-point CAD and scanned models with K = 50}
        \cgalParamExtra{Descriptors grow like \f$\sqrt{K}\f$ times the patch radius: with more points or a
                        larger \f$K\f$, adjust \f$\theta\f$ using `Statistics::mean_similar_patches()`.}
      \cgalParamNEnd
-     \cgalParamNBegin{number_of_iterations}
-       \cgalParamDescription{the number of iterations}
-       \cgalParamType{unsigned int}
-       \cgalParamDefault{`2` with the improved variant (the default), `1` with the paper's}
-     \cgalParamNEnd
-     \cgalParamNBegin{update_rule}
-       \cgalParamDescription{the variant: `Update_rule::NORMAL_HEIGHT` (default) runs the improved pipeline
-                             (patches' PCA frames oriented by minimum-spanning-tree propagation, sign-aware
-                             height-ring descriptors, a local quadric fit corrected by the similarity-weighted
-                             mean residual of peer patches, moves along the normal only, noise level estimated
-                             so that no threshold is needed); `Update_rule::CANONICAL_MEAN` runs the paper's;
-                             `CGAL::Nonlocal_smoothing::parameters::update_rule()`}
-       \cgalParamType{`CGAL::Nonlocal_smoothing::Update_rule`}
-       \cgalParamDefault{`Update_rule::NORMAL_HEIGHT`, unless `descriptor` or `frame_orientation` is set to the paper's}
-       \cgalParamExtra{`descriptor` (`Descriptor::HEIGHT_RINGS` / `RPCA_SINGULAR_VALUES`) and `frame_orientation`
-                       (`Frame_orientation::MST_PROPAGATION` / `OCTANT_FLIPS`) name the other two components;
-                       setting any one of the three to the paper's value selects the paper's pipeline, and
-                       mixing components of both throws `std::invalid_argument`. `similarity_threshold`,
-                       `iteration_scheme`, `maximum_similar_patches`, `descriptor_frame` and `rpca_traits`
-                       apply to the paper's pipeline only; with the improved one,
-                       `Iteration_statistics::mean_similar_patches` is the effective number of weighted peers.}
-     \cgalParamNEnd
      \cgalParamNBegin{iteration_scheme}
-       \cgalParamDescription{whether later iterations recompute similar sets (scheme 1) or reuse the first
-                             search (scheme 2); `CGAL::Nonlocal_smoothing::parameters::iteration_scheme()`}
+       \cgalParamDescription{paper's variant only: whether later iterations recompute similar sets (scheme 1) or
+                             reuse the first search (scheme 2); `CGAL::Nonlocal_smoothing::parameters::iteration_scheme()`}
        \cgalParamType{`CGAL::Nonlocal_smoothing::Iteration_scheme`}
        \cgalParamDefault{`Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES`}
      \cgalParamNEnd
      \cgalParamNBegin{maximum_similar_patches}
-       \cgalParamDescription{a cap on \f$|T_i|\f$: only the nearest patches in descriptor space are kept;
-                             `CGAL::Nonlocal_smoothing::parameters::maximum_similar_patches()`}
+       \cgalParamDescription{paper's variant only: a cap on \f$|T_i|\f$: only the nearest patches in descriptor
+                             space are kept; `CGAL::Nonlocal_smoothing::parameters::maximum_similar_patches()`}
        \cgalParamType{std::size_t}
        \cgalParamDefault{`0` (no cap, as the paper)}
      \cgalParamNEnd
      \cgalParamNBegin{rpca_traits}
-       \cgalParamDescription{the robust PCA used for descriptors;
+       \cgalParamDescription{paper's variant only: the robust PCA used for descriptors;
                              `CGAL::Nonlocal_smoothing::parameters::rpca_traits()`}
        \cgalParamType{a model of `RpcaTraits`}
        \cgalParamDefault{`CGAL::Eigen_rpca_traits()`}
      \cgalParamNEnd
      \cgalParamNBegin{descriptor_frame}
-       \cgalParamDescription{the axes in which patches are written before their robust PCA;
+       \cgalParamDescription{paper's variant only: the axes in which patches are written before their robust PCA;
                              `CGAL::Nonlocal_smoothing::parameters::descriptor_frame()`}
        \cgalParamType{`CGAL::Nonlocal_smoothing::Descriptor_frame`}
        \cgalParamDefault{`Descriptor_frame::PRINCIPAL_AXES`, which makes the result rotation-equivariant;
@@ -172,7 +180,7 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
        \cgalParamExtra{It is called regularly when the algorithm is running: the current advancement
                        (between 0. and 1.) is passed as parameter. If it returns `true`, then the
                        algorithm continues its execution normally; if it returns `false`, the algorithm
-                       is stopped and *all* points are left unchanged.}
+                       is stopped and *all* points are left unchanged. The function is copied.}
        \cgalParamExtra{When `CGAL::Parallel_tag` is used, the `callback` mechanism is called asynchronously
                        on a separate thread and shouldn't access or modify the variables that are
                        parameters of the algorithm.}
@@ -184,11 +192,12 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
      \cgalParamNEnd
    \cgalNamedParamsEnd
 
-   \returns what the run did (similar-set sizes, displacements, stage times), to tune \f$\theta\f$.
+   \returns what the run did (variant, distinct points, similar-set or peer counts, displacements, stage times).
 
-   \throws std::invalid_argument on an empty range, fewer than \f$K+1\f$ points, \f$K < 3\f$,
-           \f$\theta \leq 0\f$, zero iterations, a negative radius, non-finite coordinates, or all points
-           identical. The points are then left unchanged.
+   \throws std::invalid_argument on a parameter the chosen variant does not use, an unknown variant,
+           an empty range, fewer than \f$K+1\f$ distinct points, \f$K < 3\f$, a peer window smaller than
+           \f$K\f$, \f$\theta \leq 0\f$, zero iterations, a negative radius, non-finite coordinates, or all
+           points identical. The points are then left unchanged.
 */
 
 template <typename ConcurrencyTag,

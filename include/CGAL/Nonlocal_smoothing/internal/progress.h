@@ -6,8 +6,8 @@
 
 #include <CGAL/license/Point_set_processing_3.h>
 
+#include <CGAL/tags.h> // before Callback_wrapper.h, which uses the tags without including them
 #include <CGAL/Point_set_processing_3/internal/Callback_wrapper.h>
-#include <CGAL/tags.h>
 
 #include <atomic>
 #include <cstddef>
