@@ -32,6 +32,11 @@ if(TARGET nonlocal_support)
   nonlocal_add_test(test_quality_real_data nonlocal_support)
 endif()
 
+# The installed package, used by an outside project through find_package().
+add_test(NAME install_and_use
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_check/run.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install_check)
+
 # Every installed header compiles on its own (CGAL's header-check convention): one translation
 # unit per header, built with the tests, so a missing #include fails the build.
 file(GLOB_RECURSE nonlocal_headers RELATIVE ${PROJECT_SOURCE_DIR}/include
