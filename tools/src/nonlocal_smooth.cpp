@@ -208,7 +208,9 @@ int run(const std::vector<std::string>& args)
 
   if(points.size() == 0)
     throw Runtime_error("INPUT " + in_quotes(o.input) + " has no points");
-  const std::size_t k = o.smoothing.neighbors.value_or(NL::default_number_of_neighbors(points.size()));
+  const std::size_t k = o.smoothing.neighbors ? *o.smoothing.neighbors
+                                               : NL::default_number_of_neighbors(
+                                                   S::number_of_distinct_points(points, points.point_map()));
   if(points.size() <= k)
     throw Runtime_error("INPUT " + in_quotes(o.input) + " has " + std::to_string(points.size()) +
                         (points.size() == 1 ? " point" : " points") + ", too few for K = " + std::to_string(k) + " (at least " + std::to_string(k + 1) +
@@ -217,8 +219,7 @@ int run(const std::vector<std::string>& args)
   if(o.smoothing.peer_window && *o.smoothing.peer_window < k)
     throw T::Usage_error(o.smoothing.written.at("peer-window") + ": the window (" +
                          std::to_string(*o.smoothing.peer_window) + ") must hold at least the K = " +
-                         std::to_string(k) + " points of a patch (the default K for " +
-                         std::to_string(points.size()) + " points)");
+                         std::to_string(k) + " points of a patch (the default K for this input)");
 
   // Smoothing.
   // Test hook: behave as if Ctrl-C was pressed as soon as the algorithm reports progress.

@@ -95,16 +95,27 @@ coordinates_changed() {
 }
 
 make_inputs
-SMALL=(-k 10 --theta 0.05)
+# The default (improved) variant with K = 10; the paper's cases add --variant paper --theta 0.05.
+SMALL=(-k 10)
+PAPER=(-k 10 --variant paper --theta 0.05)
 
 case "$CASE" in
 help)
   run --help; expect_rc 0
   echo "$OUT" | grep -q "^Usage: nonlocal_smooth INPUT OUTPUT" || fail "no usage line"
   for o in --neighbors --threshold --iterations --scheme --max-similar --sequential --threads --variant \
-           --in-place --force --quiet --binary --ascii --version; do
+           --in-place --force --quiet --binary --ascii --version --radius --peer-window --theta --descriptor-frame; do
     echo "$OUT" | grep -q -- "$o" || fail "--help does not mention $o"
   done
+  # The default (improved) algorithm and its options first, then the paper's with its own.
+  improved=$(echo "$OUT" | grep -n "^Improved variant (the default):" | cut -d: -f1)
+  paper=$(echo "$OUT" | grep -n "^Paper's variant (--variant paper):" | cut -d: -f1)
+  window=$(echo "$OUT" | grep -n -- "--peer-window W" | cut -d: -f1)
+  theta=$(echo "$OUT" | grep -n -- "--theta T" | cut -d: -f1)
+  [ -n "$improved" ] && [ -n "$paper" ] && [ -n "$window" ] && [ -n "$theta" ] || fail "--help lacks the variants' sections"
+  [ "$improved" -lt "$window" ] && [ "$window" -lt "$paper" ] && [ "$paper" -lt "$theta" ] ||
+    fail "--help: the improved variant's options must come first, then the paper's"
+  echo "$OUT" | grep -q -- "--descriptor \|--frame\|--update" && fail "--help mentions a removed option"
   run --version; expect_rc 0
   echo "$OUT" | grep -q "^nonlocal_smooth [0-9]" || fail "bad version: $OUT"
   run; expect_rc 2; expect_one_line_error
@@ -190,9 +201,12 @@ bad_options)
   expect_failure 2 "--scheme" in.xyz out.xyz --scheme 3
   expect_failure 2 "--threads" in.xyz out.xyz --threads 0
   expect_failure 2 "exclude" in.xyz out.xyz --threads 2 --sequential
-  expect_failure 2 "one of paper|improved|default" in.xyz out.xyz --variant fancy
-  expect_failure 2 "missing value" in.xyz out.xyz --max-similar
-  expect_failure 2 "not --variant default" in.xyz out.xyz --variant default --frame mst
+  expect_failure 2 "one of improved|paper|default" in.xyz out.xyz --variant fancy
+  expect_failure 2 "missing value" in.xyz out.xyz --variant paper --max-similar
+  # The component overrides are gone (the library has one variant parameter).
+  expect_failure 2 "unknown option '--frame'" in.xyz out.xyz --variant paper --frame mst
+  expect_failure 2 "unknown option '--descriptor'" in.xyz out.xyz --descriptor rpca
+  expect_failure 2 "unknown option '--update'" in.xyz out.xyz --update normal-height
   expect_failure 2 "too many arguments" in.xyz out.xyz extra.xyz
   [ ! -e out.xyz ] || fail "output written after a usage error"
   ;;
@@ -243,6 +257,10 @@ interrupt)
   expect_rc 130
   expect_err "interrupted, output not written"
   [ ! -e out.xyz ] || fail "output written after interruption"
+  NONLOCAL_SMOOTH_TEST_INTERRUPT=1 "$TOOL" "${PAPER[@]}" in.xyz paper.xyz >stdout.txt 2>stderr.txt
+  RC=$?; ERR=$(cat stderr.txt)
+  expect_rc 130
+  [ ! -e paper.xyz ] || fail "output written after interrupting the paper's variant"
   echo precious > old.xyz
   NONLOCAL_SMOOTH_TEST_INTERRUPT=1 "$TOOL" "${SMALL[@]}" --force --sequential in.xyz old.xyz >stdout.txt 2>stderr.txt
   RC=$?; ERR=$(cat stderr.txt)
@@ -251,40 +269,73 @@ interrupt)
   no_temp_files
   ;;
 summary)
-  run "${SMALL[@]}" --variant paper --iterations 2 --scheme 2 in.xyz out.xyz; expect_rc 0
+  run "${PAPER[@]}" --iterations 2 --scheme 2 in.xyz out.xyz; expect_rc 0
   for s in "points                 300" "K = 10, theta = 0.05, iterations = 2, scheme = 2" "time (s)" \
-           "mean similar patches" "(iteration 2" "mean displacement"; do
+           "descriptor frame = principal-axes, variant = paper, " "mean similar patches" "(iteration 2" \
+           "mean displacement"; do
     echo "$OUT" | grep -qF "$s" || fail "summary lacks '$s': $OUT"
   done
-  # The default variant has no threshold or scheme: not reported as if used, and flagged when given.
-  run "${SMALL[@]}" --iterations 2 --scheme 2 in.xyz default.xyz; expect_rc 0
-  echo "$OUT" | grep -qF "K = 10, iterations = 2, variant = library default" || fail "default summary: $OUT"
-  echo "$OUT" | grep -q "theta = " && fail "theta reported for the default variant: $OUT"
-  echo "$OUT" | grep -q "apply to the paper's variant only; unused" || fail "unused options not flagged: $OUT"
+  # The improved variant has no threshold or scheme, but a peer window (5K by default).
+  run "${SMALL[@]}" --iterations 2 in.xyz default.xyz; expect_rc 0
+  echo "$OUT" | grep -qF "K = 10, peer window = 50, iterations = 2, variant = improved (default)" || fail "default summary: $OUT"
+  echo "$OUT" | grep -q "theta = \|scheme = " && fail "theta or scheme reported for the improved variant: $OUT"
+  echo "$OUT" | grep -qF "mean weighted peers" || fail "improved summary lacks the peer count: $OUT"
+  # Repeated points are smoothed once: the summary says how many positions are distinct.
+  { cat in.xyz; head -12 in.xyz; } > repeated.xyz
+  run "${SMALL[@]}" repeated.xyz repeated_out.xyz; expect_rc 0
+  echo "$OUT" | grep -qF "points                 312 (300 distinct)" || fail "distinct points not reported: $OUT"
   # stderr is not a terminal here: plain progress lines, no carriage returns.
+  run "${SMALL[@]}" in.xyz progress.xyz; expect_rc 0
   expect_err "^smoothing [0-9]*0%$"
   expect_err "^smoothing done, "
   if grep -q $'\r' stderr.txt; then fail "carriage return in non-terminal progress"; fi
   ;;
 variants)
-  run "${SMALL[@]}" --variant paper in.xyz paper.xyz; expect_rc 0
-  echo "$OUT" | grep -q "variant = paper" || fail "variant not reported: $OUT"
+  run "${PAPER[@]}" in.xyz paper.xyz; expect_rc 0
+  echo "$OUT" | grep -q "variant = paper, " || fail "variant not reported: $OUT"
+  coordinates_changed in.xyz paper.xyz || fail "the paper's variant moved nothing"
   run "${SMALL[@]}" --variant improved in.xyz improved.xyz; expect_rc 0
-  echo "$OUT" | grep -q "variant = improved" || fail "improved variant not reported: $OUT"
+  echo "$OUT" | grep -q "variant = improved, " || fail "improved variant not reported: $OUT"
   coordinates_changed in.xyz improved.xyz || fail "improved variant moved nothing"
-  run "${SMALL[@]}" --variant paper --descriptor-frame principal-axes in.xyz mixed.xyz; expect_rc 0
-  echo "$OUT" | grep -q "variant = rpca / octant-flips / canonical-mean / principal-axes" || fail "override not reported: $OUT"
+  # No --variant, and --variant default, are the library's default: today the improved variant.
   run "${SMALL[@]}" in.xyz default.xyz; expect_rc 0
-  echo "$OUT" | grep -q "variant = library default" || fail "default variant not reported"
-  run "${SMALL[@]}" --variant paper --max-similar 5 --radius 0.5 in.xyz capped.xyz; expect_rc 0
-  echo "$OUT" | grep -q "max similar = 5" || fail "cap not reported"
+  echo "$OUT" | grep -q "variant = improved (default)" || fail "default variant not reported: $OUT"
+  run "${SMALL[@]}" --variant default in.xyz default2.xyz; expect_rc 0
+  cmp -s improved.xyz default.xyz && cmp -s improved.xyz default2.xyz || fail "the default is not the improved variant"
+  cmp -s improved.xyz paper.xyz && fail "the paper's and the improved variant gave the same output"
+  run "${SMALL[@]}" --peer-window 30 in.xyz window.xyz; expect_rc 0
+  echo "$OUT" | grep -qF "peer window = 30" || fail "peer window not reported: $OUT"
+  cmp -s improved.xyz window.xyz && fail "--peer-window changed nothing"
+  run "${PAPER[@]}" --descriptor-frame input-axes in.xyz axes.xyz; expect_rc 0
+  echo "$OUT" | grep -qF "descriptor frame = input-axes" || fail "descriptor frame not reported: $OUT"
+  run "${PAPER[@]}" --max-similar 5 --radius 0.5 in.xyz capped.xyz; expect_rc 0
+  echo "$OUT" | grep -q "radius = 0.5, max similar = 5" || fail "cap or radius not reported: $OUT"
+  # Each variant's options with the other variant: a usage error naming the option and the variant.
+  paper_only="applies to the paper's variant only, not to the improved one"
+  expect_failure 2 "--theta $paper_only (the default)$" "${SMALL[@]}" --theta 0.05 in.xyz x.xyz
+  expect_failure 2 "--threshold $paper_only$" "${SMALL[@]}" --variant improved --threshold 0.05 in.xyz x.xyz
+  expect_failure 2 "--scheme $paper_only (the default)$" "${SMALL[@]}" --variant default --scheme 2 in.xyz x.xyz
+  expect_failure 2 "--max-similar $paper_only" "${SMALL[@]}" --max-similar 5 in.xyz x.xyz
+  expect_failure 2 "--descriptor-frame $paper_only" "${SMALL[@]}" --descriptor-frame input-axes in.xyz x.xyz
+  expect_failure 2 "--peer-window applies to the improved variant only, not to the paper's$" \
+    "${PAPER[@]}" --peer-window 30 in.xyz x.xyz
+  expect_failure 2 "--peer-window: the window (9) must hold at least the K = 10 points" "${SMALL[@]}" --peer-window 9 in.xyz x.xyz
+  # Without -k the default K (50 for 300 points) is known once the input is read.
+  expect_failure 2 "--peer-window: the window (20) must hold at least the K = 50 points of a patch (the default K" \
+    --peer-window 20 in.xyz x.xyz
+  [ ! -e x.xyz ] || fail "output written after a usage error"
   ;;
 threads)
   run "${SMALL[@]}" --sequential in.xyz seq.xyz; expect_rc 0
+  echo "$OUT" | grep -q ", sequential$" || fail "--sequential not reported: $OUT"
   run "${SMALL[@]}" --threads 2 in.xyz par.xyz; expect_rc 0
   run "${SMALL[@]}" in.xyz all.xyz; expect_rc 0
   cmp -s seq.xyz par.xyz || fail "--sequential and --threads 2 differ"
   cmp -s seq.xyz all.xyz || fail "--sequential and default threads differ"
+  run "${PAPER[@]}" --sequential in.xyz paper_seq.xyz; expect_rc 0
+  run "${PAPER[@]}" --threads 1 in.xyz paper_one.xyz; expect_rc 0
+  run "${PAPER[@]}" in.xyz paper_all.xyz; expect_rc 0
+  cmp -s paper_seq.xyz paper_one.xyz && cmp -s paper_seq.xyz paper_all.xyz || fail "the paper's variant: thread counts differ"
   ;;
 *)
   fail "unknown case"

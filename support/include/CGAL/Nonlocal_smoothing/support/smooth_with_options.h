@@ -13,7 +13,6 @@
 #include <CGAL/nonlocal_position_smooth_point_set.h>
 
 #include <functional>
-#include <iterator>
 
 namespace CGAL {
 namespace Nonlocal_smoothing {
@@ -22,15 +21,16 @@ namespace support {
 // Runs the filter with the options' values, the library's defaults standing in for those not given.
 // Named parameters are compile-time and the library rejects a parameter of the other variant, so
 // each variant has its own call with exactly its parameters, all of them passed: two instantiations
-// instead of one per subset of options. Throws std::invalid_argument (the library's) on bad input.
+// instead of one per subset of options. The default K is the library's (from the number of distinct
+// points), since the default peer window depends on it. Throws std::invalid_argument (the library's) on bad input.
 template <typename ConcurrencyTag, typename PointRange, typename PointMap>
 Statistics smooth_with_options(PointRange& points, PointMap point_map, const Smoothing_options& o,
                                const std::function<bool(double)>& callback = std::function<bool(double)>())
 {
   namespace NLP = parameters;
   const Variant variant = o.chosen_variant();
-  const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
-  const unsigned int k = o.neighbors.value_or(default_number_of_neighbors(n));
+  const unsigned int k =
+    o.neighbors ? *o.neighbors : default_number_of_neighbors(number_of_distinct_points(points, point_map));
   const auto common =
     NLP::combine(CGAL::parameters::point_map(point_map)
                    .number_of_iterations(o.iterations.value_or(default_number_of_iterations(variant)))

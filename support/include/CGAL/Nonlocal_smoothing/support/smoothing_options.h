@@ -11,9 +11,15 @@
 
 #include <CGAL/Nonlocal_smoothing/parameters.h>
 
+#include <CGAL/number_utils.h>
+
 #include <boost/program_options/options_description.hpp>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <optional>
@@ -107,6 +113,24 @@ double parse_number(const std::string& name, const std::string& text, double min
 // The names the options use: "improved" / "paper", "principal-axes" / "input-axes".
 std::string variant_name(Variant v);
 std::string descriptor_frame_name(Descriptor_frame f);
+
+// The number of distinct positions of `points`: the library smooths each position once and takes its
+// default K from this number, so a caller that needs the default K beforehand counts them the same
+// way. A non-finite coordinate (which the library rejects) makes it count every point.
+template <typename PointRange, typename PointMap>
+std::size_t number_of_distinct_points(const PointRange& points, PointMap point_map)
+{
+  std::vector<std::array<double, 3> > xyz;
+  for(const auto& item : points)
+  {
+    const auto& p = get(point_map, item);
+    xyz.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+    if(!std::isfinite(xyz.back()[0]) || !std::isfinite(xyz.back()[1]) || !std::isfinite(xyz.back()[2]))
+      return std::size_t(std::distance(points.begin(), points.end()));
+  }
+  std::sort(xyz.begin(), xyz.end());
+  return std::size_t(std::unique(xyz.begin(), xyz.end()) - xyz.begin());
+}
 
 // Limits the number of threads of parallel code (TBB) for its lifetime when `threads` is set;
 // does nothing without TBB.
