@@ -42,12 +42,15 @@ namespace NLP = CGAL::Nonlocal_smoothing::parameters;
 
 struct Nonlocal_smoothing_settings
 {
+  NLS::Variant variant = NLS::default_variant;
   int number_of_neighbors = 50;
+  int number_of_iterations = int(NLS::default_number_of_iterations(NLS::default_variant));
+  // The paper's variant only (the library rejects them with the improved one):
   double similarity_threshold = NLS::default_similarity_threshold;
-  int number_of_iterations = 2;
   int maximum_similar_patches = 0; // 0: no cap
-  bool paper = false; // the paper's variant instead of the library's default (improved) one
   NLS::Iteration_scheme scheme = NLS::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES;
+
+  bool paper() const { return variant == NLS::Variant::PAPER; }
 };
 
 // Runs in a worker thread (run_with_qprogressdialog): it must not throw, nor
@@ -69,17 +72,22 @@ struct Nonlocal_smoothing_functor
   {
     try
     {
-      *statistics = CGAL::nonlocal_position_smooth_point_set<Concurrency_tag>(
-        points->all_or_selection_if_not_empty(),
-        NLP::combine(CGAL::parameters::point_map(points->point_map())
-                       .number_of_iterations(settings.number_of_iterations)
-                       .callback(*(this->callback())),
-                     NLP::number_of_neighbors(std::size_t(settings.number_of_neighbors)),
-                     NLP::update_rule(settings.paper ? NLS::Update_rule::CANONICAL_MEAN
-                                                     : NLS::Update_rule::NORMAL_HEIGHT),
-                     NLP::similarity_threshold(settings.similarity_threshold),
-                     NLP::iteration_scheme(settings.scheme),
-                     NLP::maximum_similar_patches(std::size_t(settings.maximum_similar_patches))));
+      const auto common = NLP::combine(CGAL::parameters::point_map(points->point_map())
+                                         .number_of_iterations(settings.number_of_iterations)
+                                         .callback(*(this->callback())),
+                                       NLP::variant(settings.variant),
+                                       NLP::number_of_neighbors(unsigned(settings.number_of_neighbors)));
+      // Each variant gets only its own parameters: the library rejects the others'.
+      if(settings.paper())
+        *statistics = CGAL::nonlocal_position_smooth_point_set<Concurrency_tag>(
+          points->all_or_selection_if_not_empty(),
+          NLP::combine(common,
+                       NLP::similarity_threshold(settings.similarity_threshold),
+                       NLP::iteration_scheme(settings.scheme),
+                       NLP::maximum_similar_patches(std::size_t(settings.maximum_similar_patches))));
+      else
+        *statistics = CGAL::nonlocal_position_smooth_point_set<Concurrency_tag>(
+          points->all_or_selection_if_not_empty(), common);
     }
     catch(const std::exception& e)
     {
@@ -109,14 +117,15 @@ public:
     setupUi(this);
     m_neighbors->setValue(int(NLS::default_number_of_neighbors(number_of_points)));
     m_theta->setValue(NLS::default_similarity_threshold);
-    // The threshold, the scheme and the cap only mean something to the paper's variant; each
-    // variant has its own best number of iterations (2 improved, 1 paper).
+    // The threshold, the scheme and the cap belong to the paper's variant only; each variant has
+    // its own default number of iterations (the library's).
     auto follow_variant = [this](int index)
     {
       const bool paper = index == 1;
       for(QWidget* w : std::initializer_list<QWidget*>{ m_theta, label_theta, m_scheme, label_scheme, m_cap, label_cap })
         w->setEnabled(paper);
-      m_iterations->setValue(paper ? 1 : 2);
+      m_iterations->setValue(int(NLS::default_number_of_iterations(paper ? NLS::Variant::PAPER
+                                                                         : NLS::Variant::IMPROVED)));
     };
     connect(m_variant, QOverload<int>::of(&QComboBox::currentIndexChanged), this, follow_variant);
     follow_variant(m_variant->currentIndex());
@@ -128,7 +137,7 @@ public:
     s.number_of_neighbors = m_neighbors->value();
     s.similarity_threshold = m_theta->value();
     s.number_of_iterations = m_iterations->value();
-    s.paper = m_variant->currentIndex() == 1;
+    s.variant = m_variant->currentIndex() == 1 ? NLS::Variant::PAPER : NLS::Variant::IMPROVED;
     s.maximum_similar_patches = m_cap->value();
     s.scheme = (m_scheme->currentIndex() == 1) ? NLS::Iteration_scheme::REUSE_FIRST_SEARCH
                                                : NLS::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES;
@@ -212,8 +221,8 @@ bool Polyhedron_demo_nonlocal_smoothing_plugin::smooth(Scene_points_with_normal_
                                      points->all_or_selection_if_not_empty().end())
             << " points) with K = " << settings.number_of_neighbors << ", "
             << settings.number_of_iterations << " iteration(s), ";
-  // The threshold, the scheme and the cap act on the paper's update rule only.
-  if(settings.paper)
+  // The threshold, the scheme and the cap belong to the paper's variant only.
+  if(settings.paper())
     std::cerr << "the paper's variant, theta = " << settings.similarity_threshold << ", scheme "
               << int(settings.scheme) << ", at most " << settings.maximum_similar_patches
               << " similar patches (0: no cap)... " << std::endl;
@@ -267,7 +276,7 @@ bool Polyhedron_demo_nonlocal_smoothing_plugin::smooth(Scene_points_with_normal_
   report << "Non-local smoothing: " << stats.iterations_done << " iteration(s) on "
          << stats.number_of_points << " points in " << timer.time() << " s, K = "
          << stats.number_of_neighbors;
-  if(settings.paper)
+  if(settings.paper())
     report << ", paper's variant, theta = " << stats.similarity_threshold;
   report << ", mean displacement " << stats.mean_displacement
          << " (bbox diagonal " << stats.bounding_box_diagonal << ")";
@@ -319,7 +328,7 @@ bool Polyhedron_demo_nonlocal_smoothing_plugin::smooth_selected_item(int number_
   }
   // The slot's parameters are the paper's (theta, scheme), so it runs the paper's variant.
   Nonlocal_smoothing_settings settings;
-  settings.paper = true;
+  settings.variant = NLS::Variant::PAPER;
   settings.number_of_neighbors = number_of_neighbors;
   settings.similarity_threshold = similarity_threshold;
   settings.number_of_iterations = number_of_iterations;
