@@ -1,12 +1,13 @@
 #!/bin/sh
 # Builds the reference and user manual (build-docs/html/index.html) and fails if Doxygen wrote any
-# warning. Run from anywhere; needs Debian's doxygen.
-#   doc/build_docs.sh
+# warning (the warnings are in build-docs/doxygen_warnings.log). Run from anywhere; needs Debian's
+# doxygen.
+#   bash doc/build_docs.sh
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 out=build-docs
-log=doc/doxygen_warnings.log
+log=$out/doxygen_warnings.log
 rm -rf "$out/html"
 mkdir -p "$out"
 : > "$log"
