@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
 #include "point_set_io.h"
+#include "ply_header_check.h"
 
 #include <CGAL/IO/PLY.h>
 #include <CGAL/Point_set_3/IO/PLY.h>
@@ -29,23 +30,6 @@ namespace {
 using Index = Point_set::Index;
 
 std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
-
-// CGAL's readers print their own diagnostics to std::cerr; we collect them to report one line.
-class Capture_cerr
-{
-public:
-  Capture_cerr() : m_old(std::cerr.rdbuf(m_buffer.rdbuf())) {}
-  ~Capture_cerr() { std::cerr.rdbuf(m_old); }
-  std::string first_line() const
-  {
-    std::string s = m_buffer.str();
-    s = s.substr(0, s.find('\n'));
-    return s;
-  }
-private:
-  std::ostringstream m_buffer;
-  std::streambuf* m_old;
-};
 
 std::vector<std::string> split_whitespace(const std::string& line)
 {
@@ -76,8 +60,8 @@ bool parse_number(const std::string& token, double& v)
   throw Io_error("cannot read " + in_quotes(path) + ": malformed " + format + " file (" + what + ")");
 }
 
-// Opens for reading, with messages for the usual reasons it cannot be done.
-std::ifstream open_input(const std::string& path)
+// Opens for reading, with messages for the usual reasons it cannot be done; `size` gets the file's size.
+std::ifstream open_input(const std::string& path, std::uint64_t& size)
 {
   struct stat st;
   if(::stat(path.c_str(), &st) != 0)
@@ -89,7 +73,26 @@ std::ifstream open_input(const std::string& path)
     throw Io_error("cannot read " + in_quotes(path) + ": " + std::strerror(errno));
   if(st.st_size == 0)
     throw Io_error("cannot read " + in_quotes(path) + ": the file is empty");
+  size = std::uint64_t(st.st_size);
   return in;
+}
+
+// Editors on Windows start UTF-8 text with a byte order mark, which no reader expects: skip it.
+void skip_utf8_bom(std::istream& in)
+{
+  char bom[3] = {0, 0, 0};
+  if(!in.read(bom, 3) || std::memcmp(bom, "\xEF\xBB\xBF", 3) != 0)
+  {
+    in.clear();
+    in.seekg(0);
+  }
+}
+
+// Bytes from the current position of `in` to the end of a file of `size` bytes.
+std::uint64_t bytes_left(std::istream& in, std::uint64_t size)
+{
+  const std::streamoff pos = in.tellg();
+  return pos < 0 || std::uint64_t(pos) > size ? 0 : size - std::uint64_t(pos);
 }
 
 void add_point(Point_set& points, const std::vector<double>& v, bool with_normal)
@@ -103,6 +106,8 @@ void add_point(Point_set& points, const std::vector<double>& v, bool with_normal
 // Lines "x y z [nx ny nz [more...]]"; '#' comments, blank lines and an optional first line holding
 // only the point count are skipped, as CGAL's reader does. Unlike CGAL's reader, columns after the
 // normal are kept ("column_7", ...), and every line must have as many values as the first one.
+constexpr std::size_t max_xyz_columns = 256;
+
 void read_xyz(const std::string& path, const char* format, std::istream& in, Point_set& points)
 {
   std::string line;
@@ -133,6 +138,10 @@ void read_xyz(const std::string& path, const char* format, std::istream& in, Poi
       if(columns < 3 || columns == 4 || columns == 5)
         malformed(path, format, "line " + std::to_string(line_number) + ": " + std::to_string(columns) +
                                 " values, expected x y z [nx ny nz [...]]");
+      // Each column becomes a property map, found by name in a list: thousands would take hours.
+      if(columns > max_xyz_columns)
+        malformed(path, format, "line " + std::to_string(line_number) + ": " + std::to_string(columns) +
+                                " values, more than the " + std::to_string(max_xyz_columns) + " columns supported");
       if(columns >= 6)
         points.add_normal_map();
       for(std::size_t c = 6; c < columns; ++c)
@@ -157,7 +166,7 @@ void read_xyz(const std::string& path, const char* format, std::istream& in, Poi
 // ---------------------------------------------------------------- OFF
 // The vertex part of [C][N]OFF: "x y z [nx ny nz] [r g b [a]]" on one line per vertex.
 // Faces are not point data; they are reported as dropped.
-void read_off(const std::string& path, std::istream& in, Point_set& points, Read_info& info)
+void read_off(const std::string& path, std::istream& in, std::uint64_t file_size, Point_set& points, Read_info& info)
 {
   std::string line;
   std::size_t line_number = 0;
@@ -199,10 +208,16 @@ void read_off(const std::string& path, std::istream& in, Point_set& points, Read
       malformed(path, "OFF", where() + ": " + in_quotes(tokens[t]) + " is not a count");
   const std::size_t nv = static_cast<std::size_t>(counts[0]);
   const std::size_t nf = static_cast<std::size_t>(counts[1]);
+  const std::size_t base = with_normals ? 6 : 3;
+  // A vertex line holds at least `base` values of one digit and a separator each: a count the file
+  // cannot hold is refused before anything is reserved for it.
+  const std::uint64_t left = bytes_left(in, file_size);
+  if(nv > 0 && (nv - 1) > left / (2 * base))
+    malformed(path, "OFF", "the header announces " + std::to_string(nv) + " vertices, more than the " +
+                           std::to_string(left) + " bytes after it can hold");
 
   if(with_normals)
     points.add_normal_map();
-  const std::size_t base = with_normals ? 6 : 3;
   std::size_t colours = 0;
   std::vector<Point_set::Property_map<double> > colour_maps;
   points.reserve(nv);
@@ -242,95 +257,41 @@ void read_off(const std::string& path, std::istream& in, Point_set& points, Read
 }
 
 // ---------------------------------------------------------------- PLY
-struct Ply_header
+// CGAL's reader, after the checks of ply_header_check.h (which say why they are needed).
+void read_ply(const std::string& path, std::istream& in, std::uint64_t file_size, Point_set& points, Read_info& info)
 {
-  std::string format;
-  bool has_vertex = false;
-  std::size_t vertex_count = 0;
-  bool has_xyz[3] = {false, false, false};
-};
-
-// CGAL's reader accepts a vertex element without coordinates (all points at the origin) and skips
-// other elements silently; we check the header first to refuse the former and report the latter.
-Ply_header read_ply_header(const std::string& path, std::istream& in, Read_info& info)
-{
-  Ply_header h;
-  std::string line;
-  if(!std::getline(in, line) || (strip_cr(line), line != "ply"))
-    malformed(path, "PLY", "first line is not 'ply'");
-  std::string element;
-  bool ended = false;
-  std::size_t element_count = 0;
-  while(std::getline(in, line))
+  const std::streamoff start = in.tellg();
+  ply_check::Header h;
+  try
   {
-    strip_cr(line);
-    const std::vector<std::string> t = split_whitespace(line);
-    if(t.empty() || t[0] == "comment" || t[0] == "obj_info")
-      continue;
-    if(t[0] == "end_header")
+    h = ply_check::read_header(in);
+    const std::uint64_t data_start = file_size - bytes_left(in, file_size);
+    ply_check::check_counts(h, file_size - data_start);
+    if(ply_check::has_long_lists(h))
     {
-      ended = true;
-      break;
+      // The walk reads in the file's encoding; text mode changes nothing on POSIX systems.
+      ply_check::check_list_lengths(h, in, file_size);
     }
-    if(t[0] == "format" && t.size() >= 2)
-      h.format = t[1];
-    else if(t[0] == "element" && t.size() == 3)
-    {
-      element = t[1];
-      double n = 0;
-      if(!parse_number(t[2], n) || n < 0 || n != std::floor(n))
-        malformed(path, "PLY", "bad element count " + in_quotes(t[2]));
-      element_count = static_cast<std::size_t>(n);
-      if(element == "vertex" || element == "vertices")
-      {
-        h.has_vertex = true;
-        h.vertex_count = element_count;
-      }
-      else if(element_count > 0)
-        info.dropped.push_back(std::to_string(element_count) + " items of element " + in_quotes(element));
-    }
-    else if(t[0] == "property" && t.size() >= 3)
-    {
-      const bool is_vertex = element == "vertex" || element == "vertices";
-      if(is_vertex && t[1] == "list")
-        info.dropped.push_back("list property " + in_quotes(t.back()) + " of the vertices");
-      else if(is_vertex)
-        for(int c = 0; c < 3; ++c)
-          if(t[2] == std::string(1, char('x' + c)))
-            h.has_xyz[c] = true;
-    }
-    else
-      malformed(path, "PLY", "unexpected header line " + in_quotes(line));
   }
-  if(!ended)
-    malformed(path, "PLY", "no end_header");
-  if(h.format != "ascii" && h.format != "binary_little_endian" && h.format != "binary_big_endian")
-    malformed(path, "PLY", "unknown format " + in_quotes(h.format));
-  if(!h.has_vertex)
-    malformed(path, "PLY", "no vertex element");
-  if(!(h.has_xyz[0] && h.has_xyz[1] && h.has_xyz[2]))
-    malformed(path, "PLY", "the vertices have no x, y, z properties");
-  return h;
-}
+  catch(const ply_check::Error& e)
+  {
+    malformed(path, "PLY", e.what);
+  }
+  info.ply_binary = h.binary;
+  info.dropped.insert(info.dropped.end(), h.dropped.begin(), h.dropped.end());
 
-void read_ply(const std::string& path, std::ifstream& in, Point_set& points, Read_info& info)
-{
-  const Ply_header h = read_ply_header(path, in, info);
-  info.ply_binary = h.format != "ascii";
   in.clear();
-  in.seekg(0);
-  CGAL::IO::set_mode(in, info.ply_binary ? CGAL::IO::BINARY : CGAL::IO::ASCII);
-  bool ok;
-  std::string diagnostic;
+  in.seekg(start);
+  CGAL::IO::set_mode(in, h.binary ? CGAL::IO::BINARY : CGAL::IO::ASCII);
+  if(!CGAL::IO::read_PLY(in, points, info.ply_comments))
   {
-    Capture_cerr capture;
-    ok = CGAL::IO::read_PLY(in, points, info.ply_comments);
-    diagnostic = capture.first_line();
+    const std::string what = h.binary ? "truncated data" : "truncated data or a value that is not a finite number";
+    if(points.size() < h.vertex_count)
+      malformed(path, "PLY", "vertex " + std::to_string(points.size()) + ": " + what);
+    malformed(path, "PLY", what + " after the vertices");
   }
-  if(!ok)
-    malformed(path, "PLY", !diagnostic.empty() ? diagnostic
-                           : info.ply_binary ? "truncated data"
-                           : "truncated data or a value that is not a finite number");
+  info.ply_comments.erase(std::remove(info.ply_comments.begin(), info.ply_comments.end(), '\r'),
+                          info.ply_comments.end());
   if(points.size() != h.vertex_count)
     malformed(path, "PLY", "the header announces " + std::to_string(h.vertex_count) + " vertices, read " +
                            std::to_string(points.size()));
@@ -430,6 +391,26 @@ std::vector<std::function<double(Index)> > getters(const Point_set& points, cons
 
 char g_temporary_path[4096] = {0};
 
+// The file that `path` names once symbolic links are followed, existing or not (a dangling link
+// names the file it would create). Throws Io_error on a loop.
+std::string link_target(std::string path)
+{
+  for(int hops = 0; hops < 40; ++hops)
+  {
+    struct stat st;
+    if(::lstat(path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode))
+      return path;
+    std::vector<char> buffer(std::size_t(st.st_size > 0 ? st.st_size : 255) + 1);
+    const ssize_t n = ::readlink(path.c_str(), buffer.data(), buffer.size());
+    if(n < 0 || std::size_t(n) >= buffer.size())
+      throw Io_error("cannot write " + in_quotes(path) + ": cannot read the symbolic link");
+    const std::string target(buffer.data(), std::size_t(n));
+    const std::size_t slash = path.find_last_of('/');
+    path = target[0] == '/' || slash == std::string::npos ? target : path.substr(0, slash + 1) + target;
+  }
+  throw Io_error("cannot write " + in_quotes(path) + ": too many levels of symbolic links");
+}
+
 } // namespace
 
 std::optional<File_format> format_from_path(const std::string& path)
@@ -448,6 +429,17 @@ std::optional<File_format> format_from_path(const std::string& path)
   return std::nullopt;
 }
 
+std::string unsupported_format_message(const std::string& path)
+{
+  const std::size_t dot = path.find_last_of("./");
+  std::string ext = dot == std::string::npos || path[dot] == '/' ? "" : path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  // CGAL reads LAS only when built with LASlib, which Debian does not package.
+  if(ext == "las" || ext == "laz")
+    return "LAS/LAZ files are not supported (CGAL reads them only with LASlib); convert to .ply first";
+  return "unsupported extension (use .ply, .xyz, .pwn or .off)";
+}
+
 const char* format_name(File_format f)
 {
   switch(f)
@@ -464,16 +456,18 @@ Read_info read_point_set_file(const std::string& path, Point_set& points)
 {
   const std::optional<File_format> format = format_from_path(path);
   if(!format)
-    throw Io_error("cannot read " + in_quotes(path) + ": unsupported extension (use .ply, .xyz, .pwn or .off)");
-  std::ifstream in = open_input(path);
+    throw Io_error("cannot read " + in_quotes(path) + ": " + unsupported_format_message(path));
+  std::uint64_t size = 0;
+  std::ifstream in = open_input(path, size);
+  skip_utf8_bom(in);
   Read_info info;
   info.format = *format;
   switch(*format)
   {
-    case File_format::PLY: read_ply(path, in, points, info); break;
+    case File_format::PLY: read_ply(path, in, size, points, info); break;
     case File_format::XYZ: read_xyz(path, "XYZ", in, points); break;
     case File_format::PWN: read_xyz(path, "PWN", in, points); break;
-    case File_format::OFF: read_off(path, in, points, info); break;
+    case File_format::OFF: read_off(path, in, size, points, info); break;
   }
   return info;
 }
@@ -505,8 +499,8 @@ bool write_point_set_stream(std::ostream& os, const Point_set& points, File_form
   if(format == File_format::PLY)
   {
     CGAL::IO::set_mode(os, ply_binary ? CGAL::IO::BINARY : CGAL::IO::ASCII);
-    Capture_cerr capture;
-    if(!CGAL::IO::write_PLY(os, points, ply_comments, CGAL::parameters::stream_precision(17)))
+    // CGAL prints to std::cerr only when the stream is already bad; it stays quiet this way.
+    if(!os || !CGAL::IO::write_PLY(os, points, ply_comments, CGAL::parameters::stream_precision(17)))
       return false;
   }
   else if(format == File_format::OFF)
@@ -528,10 +522,12 @@ bool write_point_set_stream(std::ostream& os, const Point_set& points, File_form
   return bool(os);
 }
 
-void write_point_set_file_atomically(const std::string& path, const Point_set& points, File_format format,
+void write_point_set_file_atomically(const std::string& link_path, const Point_set& points, File_format format,
                                      bool ply_binary, const std::string& ply_comments,
                                      const std::function<bool()>& cancelled)
 {
+  // Renaming onto a symbolic link would replace the link: write the file it points to instead.
+  const std::string path = link_target(link_path);
   const std::size_t slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);

@@ -31,6 +31,8 @@ enum class File_format { PLY, XYZ, PWN, OFF };
 // From the extension, any letter case; empty if unsupported.
 std::optional<File_format> format_from_path(const std::string& path);
 const char* format_name(File_format f);
+// Why `path` cannot be read or written, for an extension format_from_path() does not know.
+std::string unsupported_format_message(const std::string& path);
 
 // What was read besides the points, to write the result the same way.
 struct Read_info
@@ -56,7 +58,8 @@ bool write_point_set_stream(std::ostream& os, const Point_set& points, File_form
                             bool ply_binary, const std::string& ply_comments);
 
 // Writes to a temporary file in the directory of `path`, then renames it onto `path`, so `path`
-// either keeps its old content or gets the complete new one. Throws Io_error on failure, after
+// either keeps its old content or gets the complete new one. When `path` is a symbolic link (even
+// a dangling one), the file it points to is written that way and the link stays. Throws Io_error on failure, after
 // removing the temporary file. If `cancelled` returns true once the file is written, the temporary
 // file is removed and Write_cancelled is thrown instead of renaming.
 struct Write_cancelled {};

@@ -15,3 +15,10 @@ foreach(_case help ply_properties ply_encoding text_formats bad_input bad_option
   add_test(NAME tool_cli_${_case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:nonlocal_smooth> ${_work}/cli ${_case})
 endforeach()
+
+# The readers on a few thousand damaged files (tools/test/reader_mutation_test.cpp); the full run
+# with its counts is benchmark/reader_mutation/run.sh.
+add_executable(reader_mutation_test reader_mutation_test.cpp)
+target_link_libraries(reader_mutation_test PRIVATE nonlocal_smooth_cli)
+add_test(NAME tool_reader_mutation COMMAND sh -c
+         "rm -rf '${_work}/mutation' && exec '$<TARGET_FILE:reader_mutation_test>' '${_work}/mutation' --mutants 400")

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <new>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -20,8 +22,24 @@
 
 #include <dirent.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace T = nonlocal_smooth_tool;
+
+// The largest single allocation since the last reset: a reader given a lying header must refuse it
+// before reserving memory for it, not after.
+static std::size_t g_largest_allocation = 0;
+
+void* operator new(std::size_t n)
+{
+  if(n > g_largest_allocation)
+    g_largest_allocation = n;
+  if(void* p = std::malloc(n ? n : 1))
+    return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -263,6 +281,11 @@ void test_xyz_and_pwn()
   NL_CHECK(contains(read_error(path("nan.xyz")), "line 2: non-finite coordinate 'nan'"));
   write_text(path("inf.pwn"), "1 2 3 0 0 1\n1 -inf 3 0 0 1\n");
   NL_CHECK(contains(read_error(path("inf.pwn")), "non-finite"));
+  std::string wide = "1 2 3 0 0 1";
+  for(int c = 0; c < 300; ++c)
+    wide += " 7";
+  write_text(path("wide.xyz"), wide + "\n");
+  NL_CHECK(contains(read_error(path("wide.xyz")), "306 values, more than the 256 columns supported"));
   write_text(path("bin.xyz"), std::string("\x01\x02\x03\x00\xff", 5));
   NL_CHECK(contains(read_error(path("bin.xyz")), "malformed XYZ"));
 }
@@ -304,6 +327,156 @@ void test_off()
   NL_CHECK(contains(read_error(path("nan.off")), "non-finite"));
 }
 
+// Headers that claim more than the file could hold fail at once, with a message, and before any
+// allocation of that size (CGAL's PLY reader reserves the vertex count it reads).
+void test_lying_counts()
+{
+  const char* claims[] = {"1000000000000", "2147483648"};
+  for(const char* claim : claims)
+  {
+    const std::string n = claim;
+    const std::string ascii_header = "ply\nformat ascii 1.0\nelement vertex " + n +
+                                     "\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
+    write_text(path("huge_ascii.ply"), ascii_header + "1 2 3\n4 5 6\n");
+    std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex " + n +
+                         "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+    binary += std::string(24, '\0');
+    write_text(path("huge_binary.ply"), binary);
+    write_text(path("huge.off"), "OFF\n" + n + " 0 0\n0 0 0\n1 1 1\n");
+    write_text(path("huge_faces.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                                       "property float z\nelement face " + n + "\nend_header\n1 2 3\n");
+    for(const char* f : {"huge_ascii.ply", "huge_binary.ply", "huge.off", "huge_faces.ply"})
+    {
+      g_largest_allocation = 0;
+      const std::string e = read_error(path(f));
+      NL_CHECK(contains(e, "announces " + n));
+      NL_CHECK(contains(e, "more than the"));
+      NL_CHECK(g_largest_allocation < (1u << 20));
+      if(!contains(e, "more than the"))
+        std::cerr << "  " << f << ": '" << e << "'" << std::endl;
+    }
+  }
+
+  // A list length of 2^31 - 1 in a binary file of a few bytes: CGAL would resize the list to it.
+  std::string lists = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                      "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n";
+  lists += std::string(36, '\0');
+  lists += std::string("\xff\xff\xff\x7f", 4) + std::string(12, '\0');
+  write_text(path("long_list.ply"), lists);
+  g_largest_allocation = 0;
+  NL_CHECK(contains(read_error(path("long_list.ply")), "list 'vertex_indices' has length 2147483647, more than the file holds"));
+  NL_CHECK(g_largest_allocation < (1u << 20));
+  // ... and a length cut by the end of the file would be read from uninitialised bytes.
+  std::string cut = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 2\nproperty list int int vertex_indices\nend_header\n";
+  cut += std::string(36, '\0') + std::string("\x03\0\0\0", 4) + std::string(12, '\0') + std::string("\x03\0", 2);
+  write_text(path("cut_list.ply"), cut);
+  g_largest_allocation = 0;
+  NL_CHECK(contains(read_error(path("cut_list.ply")), "truncated"));
+  NL_CHECK(g_largest_allocation < (1u << 20));
+  write_text(path("negative_list.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                                        "property float z\nelement face 1\nproperty list int int vertex_indices\n"
+                                        "end_header\n1 2 3\n-1 0\n");
+  g_largest_allocation = 0;
+  NL_CHECK(contains(read_error(path("negative_list.ply")), "has length '-1'"));
+  NL_CHECK(g_largest_allocation < (1u << 20));
+}
+
+// PLY headers on which CGAL's reader misreads the data or dereferences a null pointer.
+void test_ply_headers_cgal_trusts()
+{
+  const std::string v = "ply\nformat ascii 1.0\nelement vertex 2\n";
+  const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+  const std::string data = "end_header\n1 2 3\n4 5 6\n";
+  const std::pair<std::string, std::string> cases[] = {
+    {"ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\n" + xyz + "end_header\n1 2 3\n", "property before any element"},
+    {v + "property float x\nproperty double y\nproperty float z\n" + data, "all float or all double"},
+    {v + "property int x\nproperty int y\nproperty int z\n" + data, "all float or all double"},
+    {v + xyz + "property int64 t\n" + data, "unsupported property type 'int64'"},
+    {v + xyz + "property list float int t\n" + data, "unsupported list length type 'float'"},
+    {v + xyz + "property uchar red\nproperty float red\n" + data, "two vertex properties are named 'red'"},
+    {v + xyz + "property int point\n" + data, "'point' is not supported"},
+    {v + xyz + "property int normal\nproperty float nx\nproperty float ny\nproperty float nz\n" + data, "'normal' is not supported"},
+    {v + xyz + "property int nx\nproperty int ny\nproperty int nz\n" + data, "normals nx, ny, nz"},
+    {v + xyz + "property list uchar float x2\nproperty list uchar float nx\n" + data, "'nx' is a list"},
+    {v + xyz + "element vertices 1\n" + xyz + data, "more than one vertex element"},
+    {"ply\ncomment before the format\nformat ascii 1.0\nelement vertex 1\n" + xyz + "end_header\n1 2 3\n", "format"},
+    {v + xyz + "\n" + data, "empty line"},
+    {v + "element vertex -1\n" + xyz + data, "bad element count '-1'"},
+  };
+  int k = 0;
+  for(const auto& c : cases)
+  {
+    const std::string f = path("header_" + std::to_string(k++) + ".ply");
+    write_text(f, c.first);
+    const std::string e = read_error(f);
+    NL_CHECK(contains(e, "malformed PLY") && contains(e, c.second));
+    if(!contains(e, c.second))
+      std::cerr << "  case " << k - 1 << ": '" << e << "', expected '" << c.second << "'" << std::endl;
+  }
+  // Only part of a normal: kept by nobody, so reported.
+  write_text(path("half_normal.ply"), v + xyz + "property float nx\n" + "end_header\n1 2 3 0\n4 5 6 1\n");
+  T::Point_set ps;
+  const T::Read_info info = T::read_point_set_file(path("half_normal.ply"), ps);
+  NL_CHECK(ps.size() == 2 && !ps.has_normal_map() && info.dropped.size() == 1);
+}
+
+// A UTF-8 byte order mark, as Windows editors write it, is skipped in every format.
+void test_byte_order_mark()
+{
+  const std::string bom = "\xEF\xBB\xBF";
+  write_text(path("bom.xyz"), bom + "1 2 3\n4 5 6\n");
+  write_text(path("bom.off"), bom + "OFF\n2 0 0\n1 2 3\n4 5 6\n");
+  write_text(path("bom.ply"), bom + "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                                    "property float z\nend_header\n1 2 3\n4 5 6\n");
+  T::Point_set binary = make_points(5, true);
+  T::write_point_set_file_atomically(path("bom_binary_src.ply"), binary, T::File_format::PLY, true, "");
+  write_text(path("bom_binary.ply"), bom + read_text(path("bom_binary_src.ply")));
+  for(const char* f : {"bom.xyz", "bom.off", "bom.ply"})
+  {
+    T::Point_set ps;
+    try { T::read_point_set_file(path(f), ps); } catch(const T::Io_error& e) { std::cerr << "  " << e.what() << std::endl; }
+    NL_CHECK(ps.size() == 2 && ps.point(*(ps.begin() + 1)) == T::Point_3(4, 5, 6));
+  }
+  T::Point_set back;
+  try { T::read_point_set_file(path("bom_binary.ply"), back); } catch(const T::Io_error& e) { std::cerr << "  " << e.what() << std::endl; }
+  NL_CHECK(same_points_and_normals(binary, back));
+}
+
+// Writing through a symbolic link writes the file it points to, atomically, and keeps the link.
+void test_write_through_links()
+{
+  const T::Point_set ps = make_points(20, false);
+  const std::string d = path("links");
+  ::mkdir(d.c_str(), 0755);
+  ::mkdir((d + "/sub").c_str(), 0755);
+  write_text(d + "/sub/target.xyz", "old\n");
+  NL_CHECK(::symlink("sub/target.xyz", (d + "/link.xyz").c_str()) == 0);
+  NL_CHECK(::symlink("link.xyz", (d + "/link_to_link.xyz").c_str()) == 0);
+  T::write_point_set_file_atomically(d + "/link_to_link.xyz", ps, T::File_format::XYZ, false, "");
+  struct stat st;
+  NL_CHECK(::lstat((d + "/link.xyz").c_str(), &st) == 0 && S_ISLNK(st.st_mode));
+  NL_CHECK(::lstat((d + "/link_to_link.xyz").c_str(), &st) == 0 && S_ISLNK(st.st_mode));
+  T::Point_set back;
+  T::read_point_set_file(d + "/sub/target.xyz", back);
+  NL_CHECK(same_points_and_normals(ps, back));
+  NL_CHECK(list_dir(d + "/sub").size() == 1);   // the temporary file was next to the target
+
+  // A dangling link: the file it names is created.
+  NL_CHECK(::symlink("sub/new.xyz", (d + "/dangling.xyz").c_str()) == 0);
+  T::write_point_set_file_atomically(d + "/dangling.xyz", ps, T::File_format::XYZ, false, "");
+  NL_CHECK(::lstat((d + "/dangling.xyz").c_str(), &st) == 0 && S_ISLNK(st.st_mode));
+  NL_CHECK(exists(d + "/sub/new.xyz"));
+
+  // A loop is an error, not a hang.
+  NL_CHECK(::symlink("loop_b.xyz", (d + "/loop_a.xyz").c_str()) == 0);
+  NL_CHECK(::symlink("loop_a.xyz", (d + "/loop_b.xyz").c_str()) == 0);
+  bool thrown = false;
+  try { T::write_point_set_file_atomically(d + "/loop_a.xyz", ps, T::File_format::XYZ, false, ""); }
+  catch(const T::Io_error& e) { thrown = contains(e.what(), "symbolic links"); }
+  NL_CHECK(thrown);
+}
+
 void test_extension()
 {
   NL_CHECK(T::format_from_path("a/b.PLY") == T::File_format::PLY);
@@ -314,6 +487,10 @@ void test_extension()
   NL_CHECK(!T::format_from_path("dir.ply/x"));
   write_text(path("points.txt"), "1 2 3\n");
   NL_CHECK(contains(read_error(path("points.txt")), "unsupported extension"));
+  write_text(path("scan.LAZ"), "LASF");
+  NL_CHECK(contains(read_error(path("scan.LAZ")), "LAS/LAZ files are not supported"));
+  NL_CHECK(contains(T::unsupported_format_message("a.las"), "LASlib"));
+  NL_CHECK(contains(T::unsupported_format_message("a.obj"), "use .ply, .xyz, .pwn or .off"));
 }
 
 void test_atomic_write()
@@ -534,6 +711,10 @@ int main(int argc, char** argv)
   test_ply_inputs();
   test_xyz_and_pwn();
   test_off();
+  test_lying_counts();
+  test_ply_headers_cgal_trusts();
+  test_byte_order_mark();
+  test_write_through_links();
   test_extension();
   test_atomic_write();
   test_options();
