@@ -1,10 +1,17 @@
 // Stage 3: the KD-tree fuzzy-sphere search in descriptor space returns exactly the brute-force
-// set {j : |v_i - v_j| < theta}, and the cap keeps the nearest ones.
+// set {j : |v_i - v_j| < theta}, and the cap keeps the nearest ones, also when tens of thousands of
+// descriptors are identical (which a KD-tree over the patches themselves cannot split: it recursed
+// once per copy and overflowed the stack).
 #include <CGAL/Nonlocal_smoothing/internal/similar_patch_search.h>
 #include "test_support.h"
 
 #include <algorithm>
 #include <random>
+#include <functional>
+#include <thread>
+#if defined(__unix__) || defined(__APPLE__)
+#include <pthread.h>
+#endif
 
 namespace NL = CGAL::Nonlocal_smoothing::internal;
 typedef NL::Similar_patch_search<3> Search;
@@ -20,6 +27,133 @@ static std::vector<NL::Index> brute_force(const std::vector<Search::Descriptor>&
       out.push_back(NL::Index(j));
   }
   return out;
+}
+
+// Runs `f` on a thread with a 1 MB stack, smaller than a TBB worker's (4 MB on 64-bit): a search
+// whose recursion grows with the number of identical descriptors overflows it, one whose depth is
+// logarithmic does not.
+static void run_on_small_stack(const std::function<void()>& f)
+{
+#if defined(__unix__) || defined(__APPLE__)
+  pthread_attr_t attributes;
+  pthread_attr_init(&attributes);
+  pthread_attr_setstacksize(&attributes, std::size_t(1) << 20);
+  pthread_t thread;
+  auto trampoline = [](void* arg) -> void* { (*static_cast<const std::function<void()>*>(arg))(); return nullptr; };
+  NL_CHECK(pthread_create(&thread, &attributes, trampoline, const_cast<std::function<void()>*>(&f)) == 0);
+  pthread_join(thread, nullptr);
+  pthread_attr_destroy(&attributes);
+#else
+  std::thread worker(f);
+  worker.join();
+#endif
+}
+
+// Many identical descriptors among distinct ones, built and searched on a small stack: range and
+// capped queries against brute force.
+static void check_identical_descriptors()
+{
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0., 1.);
+  const std::size_t copies = 200000;
+  const Search::Descriptor repeated = {{ 0.25, 0.125, 0.0625 }};
+  std::vector<Search::Descriptor> v;
+  for(std::size_t i = 0; i < 2000; ++i)
+    v.push_back({{ u(rng), 0.5 * u(rng), 0.1 * u(rng) }});
+  // Copies interleaved with distinct descriptors, and a second, smaller group: group members are
+  // not contiguous in the input.
+  for(std::size_t i = 0; i < copies; ++i)
+    v.insert(v.begin() + std::ptrdiff_t((i * 7919) % v.size()), repeated);
+  const Search::Descriptor second = {{ repeated[0] + 0.01, repeated[1], repeated[2] }};
+  for(std::size_t i = 0; i < 300; ++i)
+    v.insert(v.begin() + std::ptrdiff_t((i * 104729) % v.size()), second);
+
+  std::size_t first_copy = 0;
+  while(v[first_copy] != repeated)
+    ++first_copy;
+  std::size_t last_copy = v.size() - 1;
+  while(v[last_copy] != repeated)
+    --last_copy;
+  std::size_t a_second = 0;
+  while(v[a_second] != second)
+    ++a_second;
+  std::vector<std::size_t> queries = { first_copy, last_copy, a_second };
+  for(std::size_t i = 0; i < v.size(); i += 4999)
+    queries.push_back(i);
+
+  bool done = false;
+  run_on_small_stack([&]()
+  {
+    const double theta = 0.05;
+    const Search search(v, theta);
+    NL_CHECK(search.size() == v.size());
+    for(std::size_t i = 0; i < v.size(); ++i)
+      NL_CHECK(search.index_of(search.position_of(NL::Index(i))) == i);
+    // Identical descriptors get consecutive search positions.
+    std::vector<NL::Index> copy_positions;
+    for(std::size_t i = 0; i < v.size(); ++i)
+      if(v[i] == repeated)
+        copy_positions.push_back(search.position_of(NL::Index(i)));
+    std::sort(copy_positions.begin(), copy_positions.end());
+    NL_CHECK(copy_positions.size() == copies);
+    NL_CHECK(copy_positions.back() - copy_positions.front() + 1 == copies);
+
+    std::vector<NL::Index> found;
+    Search::Scratch scratch;
+    for(std::size_t i : queries)
+    {
+      const std::vector<NL::Index> expected = brute_force(v, i, theta);
+      search.find(i, 0, found, scratch);
+      NL_CHECK(std::is_sorted(found.begin(), found.end())); // leaves are reported in storage order
+      std::vector<NL::Index> indices;
+      for(NL::Index p : found)
+        indices.push_back(search.index_of(p));
+      std::sort(indices.begin(), indices.end());
+      NL_CHECK(indices == expected);
+
+      // Capped: as many as the cap allows, none farther than one left out, the query included.
+      for(std::size_t cap : { std::size_t(1), std::size_t(40), std::size_t(5000), copies + 1000 })
+      {
+        search.find(i, cap, found, scratch);
+        std::vector<double> all;
+        for(NL::Index j : expected)
+          all.push_back(NL::squared_descriptor_distance(v[i], v[j]));
+        std::sort(all.begin(), all.end());
+        NL_CHECK(found.size() == (std::min)(cap, all.size()));
+        NL_CHECK(std::is_sorted(found.begin(), found.end()));
+        NL_CHECK(std::adjacent_find(found.begin(), found.end()) == found.end());
+        NL_CHECK(std::count(found.begin(), found.end(), search.position_of(NL::Index(i))) == 1);
+        double farthest = 0.;
+        for(NL::Index p : found)
+        {
+          const double d2 = NL::squared_descriptor_distance(v[i], v[search.index_of(p)]);
+          NL_CHECK(d2 < theta * theta);
+          farthest = (std::max)(farthest, d2);
+        }
+        if(all.size() > cap)
+          NL_CHECK(farthest <= all[cap]);
+      }
+    }
+    done = true;
+  });
+  NL_CHECK(done);
+
+  // Only identical descriptors.
+  done = false;
+  run_on_small_stack([&]()
+  {
+    const std::vector<Search::Descriptor> same(copies, repeated);
+    const Search all_same(same, 0.01);
+    std::vector<NL::Index> found;
+    Search::Scratch scratch;
+    all_same.find(123, 0, found, scratch);
+    NL_CHECK(found.size() == same.size());
+    all_same.find(copies - 1, 10, found, scratch);
+    NL_CHECK(found.size() == 10);
+    NL_CHECK(std::count(found.begin(), found.end(), all_same.position_of(NL::Index(copies - 1))) == 1);
+    done = true;
+  });
+  NL_CHECK(done);
 }
 
 int main()
@@ -80,5 +214,7 @@ int main()
     if(all.size() > cap)
       NL_CHECK(farthest <= all[cap].first); // nothing closer was left out
   }
+
+  check_identical_descriptors();
   return nonlocal_test_result();
 }

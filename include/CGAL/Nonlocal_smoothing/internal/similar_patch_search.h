@@ -95,15 +95,11 @@ private:
     }
   };
 
-  // A total order on the bit patterns of the descriptors: groups are bitwise-identical descriptors,
-  // and a NaN coordinate cannot break the sort's strict weak ordering.
-  static bool bitwise_less(const Descriptor& a, const Descriptor& b)
+  // Groups are bitwise-identical descriptors: the order on bit patterns is total, so a NaN
+  // coordinate cannot break the sort's strict weak ordering.
+  static int bitwise_compare(const Descriptor& a, const Descriptor& b)
   {
-    return std::memcmp(a.data(), b.data(), sizeof(Descriptor)) < 0;
-  }
-  static bool bitwise_equal(const Descriptor& a, const Descriptor& b)
-  {
-    return std::memcmp(a.data(), b.data(), sizeof(Descriptor)) == 0;
+    return std::memcmp(a.data(), b.data(), sizeof(Descriptor));
   }
 
 public:
@@ -115,12 +111,12 @@ public:
     std::vector<Index> sorted = iota_indices(n);
     std::sort(sorted.begin(), sorted.end(), [&](Index a, Index b)
     {
-      const int c = std::memcmp(descriptors[a].data(), descriptors[b].data(), sizeof(Descriptor));
+      const int c = bitwise_compare(descriptors[a], descriptors[b]);
       return c < 0 || (c == 0 && a < b);
     });
     std::vector<Index> leader(n); // per patch, the first patch with its descriptor
     for(std::size_t s = 0; s < n; ++s)
-      leader[sorted[s]] = (s > 0 && bitwise_equal(descriptors[sorted[s]], descriptors[sorted[s - 1]]))
+      leader[sorted[s]] = (s > 0 && bitwise_compare(descriptors[sorted[s]], descriptors[sorted[s - 1]]) == 0)
                           ? leader[sorted[s - 1]] : sorted[s];
     std::vector<Index> group_of(n);
     std::vector<Entry> entries;
@@ -190,70 +186,60 @@ public:
           count += m_group_size[hit.first.group];
         }
       }
+      Index partial = Index(-1), partial_size = 0; // the farthest kept group, if kept in part
       if(count > cap)
       {
-        // Only with identical descriptors: keep the nearest groups, the farthest one in part
-        // (ties by search position, so that the result does not depend on the tree's tie order).
+        // Only with identical descriptors: the nearest groups, ties by search position so that the
+        // result does not depend on the tree's order among equal distances; the farthest kept group
+        // gives its first patches, and patch i if it is one of them.
         std::sort(scratch.begin(), scratch.end(),
                   [this](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
                   { return a.first < b.first || (a.first == b.first && m_group_first[a.second] < m_group_first[b.second]); });
         std::size_t kept = 0, g = 0;
-        for(; kept < cap; ++g)
-          kept += m_group_size[scratch[g].second];
+        while(kept < cap)
+          kept += m_group_size[scratch[g++].second];
+        partial = scratch[g - 1].second;
+        partial_size = Index(m_group_size[partial] - (kept - cap));
         scratch.resize(g);
-        out.reserve(cap);
-        std::sort(scratch.begin(), scratch.end(),
-                  [this](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
-                  { return m_group_first[a.second] < m_group_first[b.second]; });
-        const Index last = scratch.empty() ? Index(0) : scratch.back().second; // unused when empty
-        std::size_t excess = kept - cap;
-        // The partly kept group is the farthest; in position order it may be anywhere, so its
-        // excess is removed from its own range.
-        Index partial = Index(0);
-        bool has_partial = excess > 0;
-        if(has_partial)
-        {
-          // Recompute which group is the farthest (the last one in distance order).
-          double far_d2 = -1.;
-          Index far_first = Index(0);
-          for(const auto& s : scratch)
-            if(s.first > far_d2 || (s.first == far_d2 && m_group_first[s.second] > far_first))
-            {
-              far_d2 = s.first;
-              far_first = m_group_first[s.second];
-              partial = s.second;
-            }
-        }
-        (void)last;
-        for(const auto& s : scratch)
-        {
-          const Index first = m_group_first[s.second];
-          const Index size = (has_partial && s.second == partial) ? Index(m_group_size[s.second] - excess)
-                                                                    : m_group_size[s.second];
-          for(Index p = first; p < first + size; ++p)
-            out.push_back(p);
-        }
-        return;
       }
       std::sort(scratch.begin(), scratch.end(),
                 [this](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
                 { return m_group_first[a.second] < m_group_first[b.second]; });
+      expand(scratch, partial, partial_size, m_position[i], out);
     }
     else
     {
       // The fuzzy sphere reports points at distance <= theta; the strict test is redone exactly.
       Sphere sphere(Entry{ v, Index(0) }, m_theta, 0.);
       m_tree.search(boost::make_function_output_iterator(Collector{ this, &v, &scratch }), sphere);
+      expand(scratch, Index(-1), 0, m_position[i], out);
     }
+  }
+
+private:
+  // The search positions of the groups in `found`, in its order. Group `partial` gives only its
+  // first `partial_size` patches, but always the query's own position `self` if `self` is in it, so
+  // that a patch is similar to itself as without a cap.
+  void expand(const Scratch& found, Index partial, Index partial_size, Index self, std::vector<Index>& out) const
+  {
     std::size_t count = 0;
-    for(const auto& s : scratch)
-      count += m_group_size[s.second];
+    for(const auto& f : found)
+      count += f.second == partial ? partial_size : m_group_size[f.second];
     out.reserve(count);
-    for(const auto& s : scratch)
+    for(const auto& f : found)
     {
-      const Index first = m_group_first[s.second];
-      for(Index p = first; p < first + m_group_size[s.second]; ++p)
+      const Index first = m_group_first[f.second];
+      if(f.second != partial)
+      {
+        for(Index p = first; p < first + m_group_size[f.second]; ++p)
+          out.push_back(p);
+        continue;
+      }
+      const bool self_cut = self >= first + partial_size && self < first + m_group_size[f.second];
+      for(Index p = first; p < first + partial_size - (self_cut ? 1 : 0); ++p)
         out.push_back(p);
+      if(self_cut)
+        out.push_back(self);
     }
   }
 
