@@ -152,6 +152,13 @@ text_formats)
   same_columns extra.xyz extra_out.xyz 4 8 || fail "extra XYZ columns lost"
   run "${SMALL[@]}" in.off out.off; expect_rc 0
   head -2 out.off | tr '\n' ' ' | grep -q "^OFF 300 0 0" || fail "bad OFF header"
+  # A UTF-8 byte order mark and CRLF line ends (Windows editors) are read as the plain file.
+  { printf '\357\273\277'; awk '{ printf "%s\r\n", $0 }' in.xyz; } > bom.xyz
+  run "${SMALL[@]}" bom.xyz bom_out.xyz; expect_rc 0
+  cmp -s out.xyz bom_out.xyz || fail "BOM/CRLF XYZ input gave a different result"
+  { printf '\357\273\277'; cat in.off; } > bom.off
+  run "${SMALL[@]}" bom.off bom_out.off; expect_rc 0
+  cmp -s out.off bom_out.off || fail "BOM OFF input gave a different result"
   cp in.xyz UPPER.XYZ
   run "${SMALL[@]}" UPPER.XYZ upper_out.Ply; expect_rc 0
   # Cross-format: properties the output format cannot store are reported, not silently lost.
@@ -184,6 +191,19 @@ bad_input)
   cp in.xyz in.txt
   expect_failure 2 "INPUT 'in.txt': unsupported extension" "${SMALL[@]}" in.txt out.xyz
   expect_failure 2 "OUTPUT 'out.obj': unsupported extension" "${SMALL[@]}" in.xyz out.obj
+  # Headers claiming more vertices than the file can hold: refused at once, nothing reserved.
+  for n in 1000000000000 2147483648; do
+    { printf 'ply\nformat ascii 1.0\nelement vertex %s\nproperty float x\nproperty float y\nproperty float z\nend_header\n' $n
+      head -20 in.xyz; } > lying.ply
+    expect_failure 1 "announces $n items of element 'vertex', more than the" "${SMALL[@]}" lying.ply out.xyz
+    { printf 'ply\nformat binary_little_endian 1.0\nelement vertex %s\nproperty float x\nproperty float y\nproperty float z\nend_header\n' $n
+      head -c 240 /dev/zero; } > lying_binary.ply
+    expect_failure 1 "announces $n items of element 'vertex', more than the 240 bytes" "${SMALL[@]}" lying_binary.ply out.xyz
+    { printf 'OFF\n%s 0 0\n' $n; head -20 in.xyz; } > lying.off
+    expect_failure 1 "announces $n vertices, more than the" "${SMALL[@]}" lying.off out.xyz
+  done
+  printf 'ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n1\n' > early.ply
+  expect_failure 1 "property before any element" "${SMALL[@]}" early.ply out.xyz
   if [ "$(id -u)" -ne 0 ]; then
     cp in.xyz locked.xyz; chmod 000 locked.xyz
     expect_failure 1 "Permission denied" "${SMALL[@]}" locked.xyz out.xyz
@@ -224,6 +244,19 @@ overwrite)
   [ "$(cat taken.xyz)" = precious ] || fail "existing output modified without --force"
   run "${SMALL[@]}" --force in.xyz taken.xyz; expect_rc 0
   [ "$(wc -l < taken.xyz)" -eq 300 ] || fail "--force did not write"
+  # Through a symbolic link the file pointed to is replaced (atomically, next to it); the link stays.
+  mkdir real
+  echo precious > real/kept.xyz; ln -s real/kept.xyz out_link.xyz
+  expect_failure 2 "exists; use --force" "${SMALL[@]}" in.xyz out_link.xyz
+  run "${SMALL[@]}" --force in.xyz out_link.xyz; expect_rc 0
+  [ -L out_link.xyz ] || fail "the output link was replaced by a file"
+  [ "$(wc -l < real/kept.xyz)" -eq 300 ] || fail "the link's target was not written"
+  ln -s real/new.xyz dangling.xyz
+  run "${SMALL[@]}" in.xyz dangling.xyz; expect_rc 0
+  [ -L dangling.xyz ] || fail "the dangling output link was replaced by a file"
+  [ "$(wc -l < real/new.xyz)" -eq 300 ] || fail "the dangling link's target was not created"
+  (cd real && no_temp_files)
+  [ "$(cksum < in.xyz)" = "$sum" ] || fail "input modified"
   mkdir outdir.xyz
   expect_failure 2 "is a directory" "${SMALL[@]}" --force in.xyz outdir.xyz
   expect_failure 1 "does not exist" "${SMALL[@]}" in.xyz nodir/out.xyz

@@ -542,7 +542,9 @@ int main(int argc, char** argv)
   std::string worst_file;
   std::vector<std::string> failures;
   std::set<std::string> kept;
-  auto record = [&](const std::string& file, Outcome o, bool is_seed) {
+  // Files are named relative to WORKDIR in the report.
+  auto record = [&](const std::string& path, Outcome o, bool is_seed) {
+    const std::string file = path.substr(dir.size() + 1);
     if(is_seed)
     {
       seed_worst_kb = std::max(seed_worst_kb, o.peak_kb);
@@ -587,10 +589,10 @@ int main(int argc, char** argv)
     record(file, run_child(file, output, time_limit, memory_limit), false);
     // Failing files and the one that took the most memory are kept for `--read`.
     if(worst_file != worst_before && !worst_before.empty() && !kept.count(worst_before))
-      std::remove(worst_before.c_str());
+      std::remove((dir + "/" + worst_before).c_str());
     if(failures.size() != failures_before)
-      kept.insert(file);
-    else if(worst_file != file)
+      kept.insert(file.substr(dir.size() + 1));
+    else if(dir + "/" + worst_file != file)
       std::remove(file.c_str());
   }
 
