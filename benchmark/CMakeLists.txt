@@ -1,9 +1,10 @@
-# Quality and speed benchmarks (issue 3). Timing lives here only, never in tests.
+# Quality and speed benchmarks. Timing lives here only, never in tests.
 option(NONLOCAL_BENCHMARK_WITH_PCL "Compare with PCL's MovingLeastSquares if PCL is found (Debian libpcl-dev)" ON)
 
 add_library(nonlocal_benchmark_runners STATIC nonlocal_runner.cpp peers.cpp)
 target_include_directories(nonlocal_benchmark_runners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(nonlocal_benchmark_runners PUBLIC nonlocal_support)
+# The command lines and the nonlocal methods' keys go through the parser shared with the tool.
+target_link_libraries(nonlocal_benchmark_runners PUBLIC nonlocal_support nonlocal_smoothing_options)
 
 set(NONLOCAL_HAVE_PCL OFF)
 if(NONLOCAL_BENCHMARK_WITH_PCL)
@@ -33,7 +34,7 @@ target_compile_definitions(nonlocal_quality_benchmark PRIVATE
   NONLOCAL_MESH_DIR="${NONLOCAL_MESH_DIR}" NONLOCAL_BENCHMARK_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(nonlocal_speed_benchmark speed_benchmark.cpp)
-target_link_libraries(nonlocal_speed_benchmark PRIVATE nonlocal_support)
+target_link_libraries(nonlocal_speed_benchmark PRIVATE nonlocal_smoothing_options)
 target_include_directories(nonlocal_speed_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(nonlocal_speed_benchmark PRIVATE NONLOCAL_MESH_DIR="${NONLOCAL_MESH_DIR}")
 

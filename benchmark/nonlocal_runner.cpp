@@ -1,112 +1,91 @@
-// The benchmark's calls to CGAL::nonlocal_position_smooth_point_set (own translation unit: the
-// optional variant parameters make 8 instantiations, compiled once).
+// The benchmark's calls to CGAL::nonlocal_position_smooth_point_set (own translation unit: the two
+// variants' instantiations are compiled once).
 #include "runners.h"
 #include "resources.h"
 
-#include <CGAL/nonlocal_position_smooth_point_set.h>
+#include <CGAL/Nonlocal_smoothing/support/smooth_with_options.h>
 
+#include <limits>
 #include <sstream>
 
 namespace nonlocal_benchmark {
 
 namespace NL = CGAL::Nonlocal_smoothing;
-namespace NLP = CGAL::Nonlocal_smoothing::parameters;
+namespace NS = CGAL::Nonlocal_smoothing::support;
 
 namespace {
 
-template <typename Enum>
-bool parse_enum(const Method& m, const std::string& key,
-                const std::vector<std::pair<std::string, Enum> >& names, Enum& value)
+// A methods-file key and the option of the shared parser it stands for, so that a value is checked,
+// and an option of the other variant rejected, as on the command line.
+const std::vector<std::pair<std::string, std::string> >& option_of_key()
 {
-  const std::string v = m.text(key, "default");
-  if(v == "default")
-    return false;
-  for(const auto& n : names)
-    if(n.first == v)
-    {
-      value = n.second;
-      return true;
-    }
-  std::string allowed = "default";
-  for(const auto& n : names)
-    allowed += "|" + n.first;
-  throw std::invalid_argument("method '" + m.name + "': " + key + "=" + v + " (expected " + allowed + ")");
+  static const std::vector<std::pair<std::string, std::string> > keys = {
+    {"variant", "variant"}, {"K", "neighbors"}, {"iters", "iterations"}, {"radius", "radius"},
+    {"window", "peer-window"}, {"theta", "theta"}, {"scheme", "scheme"}, {"cap", "max-similar"},
+    {"descriptor_frame", "descriptor-frame"}};
+  return keys;
 }
 
-// Calls f(np) with the variant parameters that the method sets explicitly appended to np, so that
-// "default" really means the library's default, whatever it is when the benchmark is built.
-template <typename NP, typename F>
-void with_variant(const Method& m, const NP& np, F&& f)
+// The options of a nonlocal method for a cloud of n points (cap_from_n depends on it).
+NS::Smoothing_options nonlocal_options(const Method& m, std::size_t n)
 {
-  NL::Descriptor descriptor;
-  NL::Frame_orientation frame;
-  NL::Update_rule update;
-  const bool has_d = parse_enum<NL::Descriptor>(
-    m, "descriptor", {{"rpca", NL::Descriptor::RPCA_SINGULAR_VALUES}, {"height_rings", NL::Descriptor::HEIGHT_RINGS}},
-    descriptor);
-  const bool has_f = parse_enum<NL::Frame_orientation>(
-    m, "frame", {{"octant", NL::Frame_orientation::OCTANT_FLIPS}, {"mst", NL::Frame_orientation::MST_PROPAGATION}},
-    frame);
-  const bool has_u = parse_enum<NL::Update_rule>(
-    m, "update", {{"canonical", NL::Update_rule::CANONICAL_MEAN}, {"normal_height", NL::Update_rule::NORMAL_HEIGHT}},
-    update);
-  auto with_u = [&](const auto& p) {
-    if(has_u)
-      f(NLP::update_rule(update, p));
-    else
-      f(p);
-  };
-  auto with_f = [&](const auto& p) {
-    if(has_f)
-      with_u(NLP::frame_orientation(frame, p));
-    else
-      with_u(p);
-  };
-  if(has_d)
-    with_f(NLP::descriptor(descriptor, np));
-  else
-    with_f(np);
+  NS::Smoothing_options o;
+  try
+  {
+    for(const auto& key : option_of_key())
+    {
+      if(!m.has(key.first) || (key.first == "K" && m.text("K", "") == "auto"))
+        continue; // K=auto: the library's default K, the paper's for the cloud size
+      // The cap is for large clouds only when cap_from_n says so.
+      if(key.first == "cap" && double(n) < m.number("cap_from_n", 0))
+        continue;
+      NS::set_smoothing_option(o, key.second, key.first, m.text(key.first, ""));
+    }
+    if(m.has("cap_from_n") && !m.has("cap"))
+      throw NS::Option_error("cap_from_n needs cap");
+    NS::check_smoothing_options(o);
+  }
+  catch(const NS::Option_error& e)
+  {
+    throw std::invalid_argument("method '" + m.name + "': " + e.what());
+  }
+  return o;
 }
 
 } // namespace
 
+void check_nonlocal_method(const Method& m)
+{
+  nonlocal_options(m, std::numeric_limits<std::size_t>::max());
+}
+
 Run_output run_nonlocal(const Method& m, std::vector<Point_3>& points)
 {
-  const std::size_t n = points.size();
-  const unsigned int K = resolve_K(m, "K", n, paper_number_of_neighbors(n));
-  const double theta = m.number("theta", NL::default_similarity_threshold);
-  const unsigned int iters = static_cast<unsigned int>(m.number("iters", 1));
-  const int scheme = int(m.number("scheme", 1));
-  if(scheme != 1 && scheme != 2)
-    throw std::invalid_argument("method '" + m.name + "': scheme must be 1 or 2");
-  std::size_t cap = std::size_t(m.number("cap", 0));
-  if(double(n) < m.number("cap_from_n", 0))
-    cap = 0;
-  const double radius = m.number("radius", 0);
-
-  const auto base = NLP::maximum_similar_patches(
-    cap, NLP::iteration_scheme(scheme == 1 ? NL::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES
-                                           : NL::Iteration_scheme::REUSE_FIRST_SEARCH,
-                               NLP::number_of_neighbors(K, NLP::similarity_threshold(theta)
-                                                             .number_of_iterations(iters)
-                                                             .neighbor_radius(radius))));
+  const NS::Smoothing_options o = nonlocal_options(m, points.size());
   Run_output out;
-  NL::Statistics stats;
-  with_variant(m, base, [&](const auto& np) {
-    Timer timer;
-    stats = CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_tag>(points, np);
-    out.seconds = timer.seconds();
-  });
-  out.iterations = iters;
+  Timer timer;
+  const NL::Statistics stats = NS::smooth_with_options<CGAL::Parallel_tag>(
+    points, CGAL::Identity_property_map<Point_3>(), o);
+  out.seconds = timer.seconds();
+  out.iterations = unsigned(stats.iterations_done);
+
+  const bool paper = stats.variant == NL::Variant::PAPER;
   std::ostringstream p;
-  p << "K=" << K << " theta=" << theta << " iters=" << iters << " scheme=" << scheme << " cap=" << cap;
-  if(radius > 0)
-    p << " radius=" << radius;
-  p << " descriptor=" << m.text("descriptor", "default") << " frame=" << m.text("frame", "default")
-    << " update=" << m.text("update", "default");
+  p << "variant=" << NS::variant_name(stats.variant) << " K=" << stats.number_of_neighbors;
+  if(paper)
+    p << " theta=" << stats.similarity_threshold;
+  else
+    p << " window=" << stats.peer_window_size;
+  p << " iters=" << stats.iterations_done;
+  if(paper)
+    p << " scheme=" << (o.scheme == NL::Iteration_scheme::REUSE_FIRST_SEARCH ? 2 : 1)
+      << " cap=" << o.max_similar.value_or(0)
+      << " descriptor_frame=" << NS::descriptor_frame_name(o.descriptor_frame.value_or(NL::Descriptor_frame::PRINCIPAL_AXES));
+  if(o.radius && *o.radius > 0)
+    p << " radius=" << *o.radius;
   out.params = p.str();
   std::ostringstream notes;
-  notes << "similar patches (iter 1) mean " << stats.mean_similar_patches();
+  notes << (paper ? "similar patches" : "weighted peers") << " (iter 1) mean " << stats.mean_similar_patches();
   if(!stats.iterations.empty())
     notes << " min " << stats.iterations.front().min_similar_patches << " max "
           << stats.iterations.front().max_similar_patches;

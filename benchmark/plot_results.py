@@ -9,7 +9,7 @@ Reads RESULTS_DIR/results.csv (nonlocal_quality_benchmark) and writes into RESUL
   time_vs_n.png       wall seconds against N, from SCALING_DIR/results.csv (a run with --n a,b,c);
   render_MODEL.png    noisy / best of ours / best peer (lowest CD), coloured by point-to-surface
                       error, from RESULTS_DIR/clouds (a run with --save-clouds MODEL:LEVEL);
-  targets.md          the issue's targets checked against the table, with margins.
+  targets.md          the benchmark's targets checked against the table, with margins.
 """
 import argparse
 import csv
@@ -170,7 +170,7 @@ def targets(rows, feature_rich, out):
         if not r["skipped"]:
             groups[(r["model"], r["n"], r["noise"])].append(r)
     ours = [m for m in method_order(rows) if any(r["method"] == m and r["family"] == "nonlocal" for r in rows)]
-    lines = ["# Targets of issue 3, checked against results.csv", "",
+    lines = ["# Targets of the benchmark, checked against results.csv", "",
              "Margins are ours relative to the best peer of the group, in percent (negative = ours lower = better).", ""]
     lines += ["## 1. Beat every position-based peer (jet, WLOP, MLS) on CD and MSE10, every model, noise 1.0% and 1.5%", "",
               "| ours | groups won (of checked) | worst CD margin | worst MSE10 margin |", "|---|---|---|---|"]

@@ -1,7 +1,6 @@
 // Quality benchmark: CGAL::nonlocal_position_smooth_point_set side by side with its peers on points
 // sampled from real meshes, with Gaussian noise; writes results.csv and results.md.
 // Usage: nonlocal_quality_benchmark --help
-#include "arguments.h"
 #include "method_spec.h"
 #include "protocol.h"
 #include "resources.h"
@@ -9,6 +8,7 @@
 
 #include <CGAL/Nonlocal_smoothing/support/mesh_sampling.h>
 #include <CGAL/Nonlocal_smoothing/support/metrics.h>
+#include <CGAL/Nonlocal_smoothing/support/smoothing_options.h>
 #include <CGAL/version.h>
 
 #include <sys/utsname.h>
@@ -48,34 +48,53 @@ struct Options
   std::string command_line;
 };
 
-const char* usage =
-  "nonlocal_quality_benchmark [options]\n"
-  "  --mesh-dir DIR      ground-truth meshes (default: CGAL's data/meshes extracted at configure time)\n"
-  "  --models A,B,...    mesh names in DIR (without .off) or paths (default: the 4 models of the issue)\n"
-  "  --n N[,N2,...]      points sampled per model (default 50000); several values = scaling run\n"
-  "  --noise L1,L2,...   noise sigma as a fraction of the bounding-box diagonal (default 0.005,0.01,0.015)\n"
-  "  --methods FILE      method list (default benchmark/methods.txt)\n"
-  "  --only M1,M2,...    run only these methods of the list ('noisy' is always run)\n"
-  "  --out DIR           output directory (results.csv, results.md) (default ./benchmark_results)\n"
-  "  --seed S            base seed of sampling and noise (default 1)\n"
-  "  --save-clouds MODEL:LEVEL  also write every result of that model and noise level, with its\n"
-  "                      point-to-surface error, to OUT/clouds/ (for plot_results.py)\n"
-  "  --check             re-read the table: finite numbers, noisy input worse than every method\n"
-  "  --quick             --n 3000 --models fandisk_large --noise 0.01 --check, methods_quick.txt\n"
-  "                      unless --methods is given (the CI test)\n";
+namespace po = boost::program_options;
 
-template <typename T>
-std::vector<T> parse_list(const std::string& s)
+const po::options_description& all_options()
 {
-  std::vector<T> out;
+  static const po::options_description all = [] {
+    po::options_description d("Options");
+    d.add_options()
+      ("mesh-dir", po::value<std::string>()->value_name("DIR"),
+       "ground-truth meshes (default: CGAL's data/meshes extracted at configure time)")
+      ("models", po::value<std::string>()->value_name("A,B,..."),
+       "mesh names in DIR (without .off) or paths (default: fandisk_large, armadillo, bunny00, "
+       "ChineseDragon-10kv)")
+      ("n", po::value<std::string>()->value_name("N[,N2,...]"),
+       "points sampled per model (default 50000); several values = scaling run")
+      ("noise", po::value<std::string>()->value_name("L1,L2,..."),
+       "noise sigma as a fraction of the bounding-box diagonal (default 0.005,0.01,0.015)")
+      ("methods", po::value<std::string>()->value_name("FILE"), "method list (default benchmark/methods.txt)")
+      ("only", po::value<std::string>()->value_name("M1,M2,..."),
+       "run only these methods of the list ('noisy' is always run)")
+      ("out", po::value<std::string>()->value_name("DIR"),
+       "output directory (results.csv, results.md) (default ./benchmark_results)")
+      ("seed", po::value<std::string>()->value_name("S"), "base seed of sampling and noise (default 1)")
+      ("save-clouds", po::value<std::string>()->value_name("MODEL:LEVEL"),
+       "also write every result of that model and noise level, with its point-to-surface error, to "
+       "OUT/clouds/ (for plot_results.py)")
+      ("check", "re-read the table: finite numbers, noisy input worse than every method")
+      ("quick", "--n 3000 --models fandisk_large --noise 0.01 --check, methods_quick.txt unless --methods "
+                "is given (the CI test)")
+      ("help,h", "this help");
+    return d;
+  }();
+  return all;
+}
+
+std::vector<std::size_t> parse_sizes(const std::string& option, const std::string& s)
+{
+  std::vector<std::size_t> out;
   for(const std::string& item : split(s, ','))
-  {
-    std::istringstream in(item);
-    T v;
-    if(!(in >> v) || !in.eof())
-      throw std::invalid_argument("bad list item '" + item + "'");
-    out.push_back(v);
-  }
+    out.push_back(std::size_t(NS::parse_unsigned(option, item, 1, 1u << 30)));
+  return out;
+}
+
+std::vector<double> parse_levels(const std::string& option, const std::string& s)
+{
+  std::vector<double> out;
+  for(const std::string& item : split(s, ','))
+    out.push_back(NS::parse_number(option, item, 0, true));
   return out;
 }
 
@@ -85,52 +104,50 @@ Options parse(int argc, char** argv)
   bool methods_given = false, quick = false;
   for(int i = 0; i < argc; ++i)
     o.command_line += (i ? " " : "") + std::string(argv[i]);
-  Arguments args(argc, argv);
-  while(args.next())
+  const NS::Command_line command_line =
+    NS::parse_command_line(std::vector<std::string>(argv + 1, argv + argc), all_options());
+  if(!command_line.positional.empty())
+    throw NS::Option_error("unexpected argument '" + command_line.positional.front() + "' (see --help)");
+  for(const NS::Command_line::Option& option : command_line.others)
   {
-    const std::string& a = args.option();
-    auto value = [&]() { return args.value(); };
-    if(a == "--help" || a == "-h")
+    const std::string& a = option.name;
+    const std::string& v = option.value;
+    if(a == "help")
     {
-      std::cout << usage;
+      std::cout << "nonlocal_quality_benchmark [options]\n" << all_options();
       std::exit(0);
     }
-    else if(a == "--mesh-dir") o.mesh_dir = value();
-    else if(a == "--models") o.models = split(value(), ',');
-    else if(a == "--n") o.sizes = parse_list<std::size_t>(value());
-    else if(a == "--noise") o.noise = parse_list<double>(value());
-    else if(a == "--methods") { o.methods_file = value(); methods_given = true; }
-    else if(a == "--only") o.only = split(value(), ',');
-    else if(a == "--out") o.out = value();
-    else if(a == "--seed") o.seed = unsigned(std::stoul(value()));
-    else if(a == "--check") o.check = true;
-    else if(a == "--save-clouds")
+    else if(a == "mesh-dir") o.mesh_dir = v;
+    else if(a == "models") o.models = split(v, ',');
+    else if(a == "n") o.sizes = parse_sizes(option.written, v);
+    else if(a == "noise") o.noise = parse_levels(option.written, v);
+    else if(a == "methods") { o.methods_file = v; methods_given = true; }
+    else if(a == "only") o.only = split(v, ',');
+    else if(a == "out") o.out = v;
+    else if(a == "seed") o.seed = unsigned(NS::parse_unsigned(option.written, v, 0, 0xffffffffu));
+    else if(a == "check") o.check = true;
+    else if(a == "save-clouds")
     {
-      const std::string v = value();
       const std::size_t c = v.rfind(':');
       if(c == std::string::npos)
-        throw std::invalid_argument("--save-clouds expects MODEL:LEVEL");
+        throw NS::Option_error(option.written + ": expected MODEL:LEVEL, got '" + v + "'");
       o.save_model = v.substr(0, c);
-      o.save_noise = std::stod(v.substr(c + 1));
+      o.save_noise = NS::parse_number(option.written, v.substr(c + 1), 0, true);
     }
-    else if(a == "--quick")
+    else if(a == "quick")
     {
+      // At its place on the command line: options after it change the quick protocol.
       o.sizes = {3000};
       o.models = {"fandisk_large"};
       o.noise = {0.01};
       o.check = true;
       quick = true;
     }
-    else
-      throw std::invalid_argument("unknown option " + a + " (see --help)");
   }
   if(quick && !methods_given)
     o.methods_file = NONLOCAL_BENCHMARK_DIR "/methods_quick.txt";
   if(o.models.empty() || o.sizes.empty() || o.noise.empty())
     throw std::invalid_argument("empty model, size or noise list");
-  for(double l : o.noise)
-    if(!(l >= 0) || !std::isfinite(l))
-      throw std::invalid_argument("noise levels must be finite and >= 0");
   return o;
 }
 
@@ -386,6 +403,9 @@ int main(int argc, char** argv)
     }
     if(methods.empty() || methods.front().family != "noisy")
       throw std::invalid_argument("the first method of the list must be the noisy input (family noisy)");
+    for(const Method& m : methods)
+      if(m.family == "nonlocal")
+        check_nonlocal_method(m);
     fs::create_directories(o.out);
     if(!o.save_model.empty())
       fs::create_directories(o.out + "/clouds");

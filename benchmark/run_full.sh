@@ -32,18 +32,21 @@ if [ -z "$SKIP_SCALING" ]; then
   stage_end "time vs N (fandisk_large, 1%)"
 fi
 if [ -z "$SKIP_SPEED" ]; then
-  # Issue 2 targets: 50k points, K = 100, theta giving ~1000-2000 similar patches per point.
-  # (theta 0.005: ~1450 similar patches with the paper's descriptor on fandisk 50k; the default
-  # variant's similar sets did not depend on theta when measured.)
+  # The speed targets: 50k points, K = 100, theta giving ~1000-2000 similar patches per point
+  # (theta 0.005: ~1450 with the paper's descriptor on fandisk 50k). theta and the cap are the
+  # paper's variant's options; the improved variant has neither.
   THETA=${SPEED_THETA:-0.005}
   stage_start
   rm -f "$OUT/speed.csv" "$OUT/speed.log"
-  for variant in default paper; do
-    for tag in parallel sequential; do
-      "$S" --variant $variant --n 50000 --K 100 --theta "$THETA" --tag $tag --csv "$OUT/speed.csv" | tee -a "$OUT/speed.log"
+  for variant in improved paper; do
+    PAPER_ONLY=
+    [ $variant = paper ] && PAPER_ONLY="--theta $THETA"
+    for run in "" --sequential; do
+      "$S" --variant $variant --points 50000 -k 100 $PAPER_ONLY $run --csv "$OUT/speed.csv" | tee -a "$OUT/speed.log"
     done
+    [ $variant = paper ] && PAPER_ONLY="$PAPER_ONLY --max-similar 300"
     for n in ${SPEED_SCALING_N:-100000 300000 1000000}; do
-      "$S" --variant $variant --n "$n" --K 100 --theta "$THETA" --cap 300 --tag parallel --csv "$OUT/speed.csv" | tee -a "$OUT/speed.log"
+      "$S" --variant $variant --points "$n" -k 100 $PAPER_ONLY --csv "$OUT/speed.csv" | tee -a "$OUT/speed.log"
     done
   done
   stage_end "speed of the core (both variants, 50k to 1M)"

@@ -1,12 +1,11 @@
-// Speed and memory of CGAL::nonlocal_position_smooth_point_set alone (issue 2 targets): one
+// Speed and memory of CGAL::nonlocal_position_smooth_point_set alone (the speed targets): one
 // configuration per process so that getrusage's peak RSS belongs to that configuration.
 // Usage: nonlocal_speed_benchmark --help
-#include "arguments.h"
 #include "protocol.h"
 #include "resources.h"
 
 #include <CGAL/Nonlocal_smoothing/support/mesh_sampling.h>
-#include <CGAL/nonlocal_position_smooth_point_set.h>
+#include <CGAL/Nonlocal_smoothing/support/smooth_with_options.h>
 
 #include <cmath>
 #include <filesystem>
@@ -18,32 +17,44 @@
 
 namespace NS = CGAL::Nonlocal_smoothing::support;
 namespace NL = CGAL::Nonlocal_smoothing;
-namespace NLP = CGAL::Nonlocal_smoothing::parameters;
+namespace po = boost::program_options;
 using namespace nonlocal_benchmark;
 
 namespace {
 
-const char* usage =
-  "nonlocal_speed_benchmark [options]\n"
-  "  --model NAME|PATH  ground-truth mesh (default fandisk_large in CGAL's data/meshes)\n"
-  "  --n N              points (default 50000)\n"
-  "  --noise L          noise sigma / bbox diagonal (default 0.01)\n"
-  "  --K K              patch size (default 100)\n"
-  "  --theta T          similarity threshold (default: the library's, 0.01)\n"
-  "  --iters I          iterations (default 1)\n"
-  "  --scheme 1|2       iteration scheme (default 1)\n"
-  "  --cap C            maximum_similar_patches (default 0 = no cap)\n"
-  "  --tag parallel|sequential  (default parallel)\n"
-  "  --variant default|paper  the library's default variant, or the paper's (RPCA singular values,\n"
-  "                     octant flips, canonical mean) (default: default)\n"
-  "  --seed S           sampling/noise seed (default 1)\n"
-  "  --csv FILE         append one line of results to FILE (header written if new)\n";
-
-template <typename Tag, typename NP>
-NL::Statistics run(std::vector<NS::Point_3>& points, const NP& np)
+po::options_description benchmark_options()
 {
-  return CGAL::nonlocal_position_smooth_point_set<Tag>(points, np);
+  po::options_description d("Benchmark");
+  d.add_options()
+    ("model", po::value<std::string>()->value_name("NAME|PATH"),
+     "ground-truth mesh (default fandisk_large in CGAL's data/meshes)")
+    ("points", po::value<std::string>()->value_name("N"), "points sampled on the mesh (default 50000)")
+    ("noise", po::value<std::string>()->value_name("L"), "noise sigma / bounding-box diagonal (default 0.01)")
+    ("seed", po::value<std::string>()->value_name("S"), "sampling and noise seed (default 1)")
+    ("csv", po::value<std::string>()->value_name("FILE"), "append one line of results to FILE (header written if new)")
+    ("help,h", "this help");
+  return d;
 }
+
+const po::options_description& all_options()
+{
+  static const po::options_description all = [] {
+    po::options_description d;
+    d.add(benchmark_options())
+      .add(NS::common_smoothing_options())
+      .add(NS::improved_variant_options())
+      .add(NS::paper_variant_options())
+      .add(NS::execution_options());
+    return d;
+  }();
+  return all;
+}
+
+const char* usage =
+  "nonlocal_speed_benchmark [options]: time and peak memory of one call of\n"
+  "CGAL::nonlocal_position_smooth_point_set() on a noisy sample of a mesh, per stage.\n"
+  "The algorithm's options are the nonlocal_smooth tool's, with two defaults of this\n"
+  "benchmark: K = 100 and one iteration.\n";
 
 } // namespace
 
@@ -51,60 +62,67 @@ int main(int argc, char** argv)
 {
   try
   {
-    std::string model = "fandisk_large", tag = "parallel", csv, variant = "default";
-    std::size_t n = 50000, cap = 0;
-    double noise = 0.01, theta = NL::default_similarity_threshold;
-    unsigned int K = 100, iters = 1, seed = 1;
-    int scheme = 1;
-    Arguments args(argc, argv);
-    while(args.next())
+    const NS::Command_line command_line =
+      NS::parse_command_line(std::vector<std::string>(argv + 1, argv + argc), all_options());
+    std::string model = "fandisk_large", csv;
+    std::size_t n = 50000;
+    double noise = 0.01;
+    unsigned int seed = 1;
+    for(const NS::Command_line::Option& option : command_line.others)
     {
-      const std::string& a = args.option();
-      auto value = [&]() { return args.value(); };
-      if(a == "--help" || a == "-h") { std::cout << usage; return 0; }
-      else if(a == "--model") model = value();
-      else if(a == "--n") n = std::stoull(value());
-      else if(a == "--noise") noise = std::stod(value());
-      else if(a == "--K") K = unsigned(std::stoul(value()));
-      else if(a == "--theta") theta = std::stod(value());
-      else if(a == "--iters") iters = unsigned(std::stoul(value()));
-      else if(a == "--scheme") scheme = std::stoi(value());
-      else if(a == "--cap") cap = std::stoull(value());
-      else if(a == "--tag") tag = value();
-      else if(a == "--variant") variant = value();
-      else if(a == "--seed") seed = unsigned(std::stoul(value()));
-      else if(a == "--csv") csv = value();
-      else throw std::invalid_argument("unknown option " + a + " (see --help)");
+      const std::string& v = option.value;
+      if(option.name == "help")
+      {
+        std::cout << usage << all_options();
+        return 0;
+      }
+      else if(option.name == "model") model = v;
+      else if(option.name == "points") n = std::size_t(NS::parse_unsigned(option.written, v, 1, 1u << 30));
+      else if(option.name == "noise") noise = NS::parse_number(option.written, v, 0, true);
+      else if(option.name == "seed") seed = unsigned(NS::parse_unsigned(option.written, v, 0, 0xffffffffu));
+      else if(option.name == "csv") csv = v;
     }
-    if(variant != "default" && variant != "paper")
-      throw std::invalid_argument("--variant must be default or paper");
-    if(tag != "parallel" && tag != "sequential")
-      throw std::invalid_argument("--tag must be parallel or sequential");
-    if(scheme != 1 && scheme != 2)
-      throw std::invalid_argument("--scheme must be 1 or 2");
+    if(!command_line.positional.empty())
+      throw NS::Option_error("unexpected argument '" + command_line.positional.front() + "' (see --help)");
+    NS::Smoothing_options o = command_line.smoothing;
+    // This benchmark's protocol: K = 100 and one iteration, whatever the library's defaults.
+    if(!o.neighbors)
+      o.neighbors = 100;
+    if(!o.iterations)
+      o.iterations = 1;
+    NS::check_smoothing_options(o);
+    const std::string tag = o.sequential ? "sequential" : "parallel";
+
     NS::Surface_mesh mesh = NS::read_mesh(model_path(NONLOCAL_MESH_DIR, model));
     std::vector<NS::Point_3> points = noisy_copy(ground_truth(mesh, n, seed), noise, seed);
     const double rss_before = current_rss_mb();
 
-    const auto np = NLP::maximum_similar_patches(
-      cap, NLP::iteration_scheme(scheme == 1 ? NL::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES
-                                             : NL::Iteration_scheme::REUSE_FIRST_SEARCH,
-                                 NLP::number_of_neighbors(K, NLP::similarity_threshold(theta).number_of_iterations(iters))));
     Timer timer;
-    const auto paper = NLP::update_rule(NL::Update_rule::CANONICAL_MEAN,
-                         NLP::frame_orientation(NL::Frame_orientation::OCTANT_FLIPS,
-                           NLP::descriptor(NL::Descriptor::RPCA_SINGULAR_VALUES, np)));
-    const NL::Statistics stats =
-      variant == "paper" ? (tag == "parallel" ? run<CGAL::Parallel_tag>(points, paper)
-                                              : run<CGAL::Sequential_tag>(points, paper))
-                         : (tag == "parallel" ? run<CGAL::Parallel_tag>(points, np)
-                                              : run<CGAL::Sequential_tag>(points, np));
+    const NL::Statistics stats = [&] {
+      const CGAL::Identity_property_map<NS::Point_3> identity;
+      if(o.sequential)
+        return NS::smooth_with_options<CGAL::Sequential_tag>(points, identity, o);
+      const NS::Thread_limit limit(o.threads);
+      return NS::smooth_with_options<CGAL::Parallel_tag>(points, identity, o);
+    }();
     const double seconds = timer.seconds();
     const double peak = process_peak_rss_mb();
 
     const std::string name = model_name(model);
-    std::cout << std::fixed << std::setprecision(3) << name << " N=" << n << " K=" << K << " theta=" << theta
-              << " cap=" << cap << " variant=" << variant << " scheme=" << scheme << " iters=" << iters << " tag=" << tag << "\n"
+    const std::string variant = NS::variant_name(stats.variant);
+    const std::size_t K = stats.number_of_neighbors, cap = o.max_similar.value_or(0), window = stats.peer_window_size;
+    const double theta = stats.similarity_threshold; // 0 with the improved variant, which has none
+    const int scheme = o.scheme == NL::Iteration_scheme::REUSE_FIRST_SEARCH ? 2 : 1;
+    const std::size_t iters = stats.iterations_done;
+    std::cout << std::fixed << std::setprecision(3) << name << " N=" << n << " variant=" << variant << " K=" << K;
+    if(stats.variant == NL::Variant::PAPER)
+      std::cout << " theta=" << theta << " cap=" << cap << " scheme=" << scheme;
+    else
+      std::cout << " window=" << window;
+    std::cout << " iters=" << iters << " tag=" << tag;
+    if(o.threads)
+      std::cout << " threads=" << *o.threads;
+    std::cout << "\n"
               << "  total " << seconds << " s, peak RSS " << std::setprecision(1) << peak << " MiB (before the call "
               << rss_before << " MiB)\n";
     std::cout << "  iter  similar(mean/min/max)   neighbors descriptors  frames  search_index  update   total\n";
@@ -123,7 +141,7 @@ int main(int argc, char** argv)
       const bool fresh = !std::filesystem::exists(csv);
       std::ofstream out(csv, std::ios::app);
       if(fresh)
-        out << "model,variant,n,K,theta,cap,scheme,iters,tag,seconds,peak_rss_mb,rss_before_mb,mean_similar,"
+        out << "model,variant,n,K,theta,cap,window,scheme,iters,tag,seconds,peak_rss_mb,rss_before_mb,mean_similar,"
                "max_similar,t_neighbors,t_descriptors,t_frames,t_search_index,t_update\n";
       const auto& it0 = stats.iterations.front();
       double t[5] = {0, 0, 0, 0, 0};
@@ -136,7 +154,7 @@ int main(int argc, char** argv)
         t[4] += it.times.update;
       }
       out << std::setprecision(6) << std::defaultfloat << name << ',' << variant << ',' << n << ',' << K << ',' << theta << ',' << cap
-          << ',' << scheme << ',' << iters << ',' << tag << ',' << seconds << ',' << peak << ',' << rss_before << ','
+          << ',' << window << ',' << scheme << ',' << iters << ',' << tag << ',' << seconds << ',' << peak << ',' << rss_before << ','
           << it0.mean_similar_patches << ',' << it0.max_similar_patches << ',' << t[0] << ',' << t[1] << ','
           << t[2] << ',' << t[3] << ',' << t[4] << '\n';
     }

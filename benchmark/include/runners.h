@@ -40,6 +40,9 @@ inline unsigned int resolve_K(const Method& m, const std::string& key, std::size
 }
 
 Run_output run_nonlocal(const Method& m, std::vector<Point_3>& points);
+// Throws std::invalid_argument naming the method and the key on a bad nonlocal method, so that a
+// methods file is checked before hours of runs rather than at its bad row.
+void check_nonlocal_method(const Method& m);
 Run_output run_peer(const Method& m, std::vector<Point_3>& points);
 bool have_pcl();
 
