@@ -20,6 +20,7 @@ nonlocal_add_test(test_height_ring_descriptor)
 nonlocal_add_test(test_normal_noise_estimation)
 nonlocal_add_test(test_normal_height_update)
 # Shared by both pipelines: repeated positions, progress.
+nonlocal_add_test(test_normalized_frame)
 nonlocal_add_test(test_distinct_positions)
 nonlocal_add_test(test_progress)
 # The public function.
