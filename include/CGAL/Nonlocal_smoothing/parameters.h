@@ -80,9 +80,9 @@ inline unsigned int default_number_of_iterations(Variant variant)
 
 /// \ingroup PkgNonlocalSmoothingRef
 /// The default peer window of the improved variant for patches of \f$K\f$ points: the \f$5K\f$ nearest
-/// points (the patch's own \f$K\f$ among them, which are not used as peers). Windows of \f$2K\f$ to
-/// \f$5K\f$ were measured; \f$5K\f$ is the best at 1.5% noise and close to the best at 1%
-/// (`doc/design_notes.md`).
+/// points (the patch's own \f$K\f$ among them, which are not used as peers). The prototype used
+/// \f$2K\f$; every benchmark result of the improved variant was measured with \f$5K\f$
+/// (`doc/design_notes.md` lists what is known and what is not about this choice).
 inline unsigned int default_peer_window_size(unsigned int k)
 {
   return 5u * k;

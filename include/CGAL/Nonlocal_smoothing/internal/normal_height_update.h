@@ -19,7 +19,7 @@ namespace CGAL {
 namespace Nonlocal_smoothing {
 namespace internal {
 
-// Which patches feed the non-local mean of residuals (the ablation of research/NOTES.md).
+// Which patches feed the non-local mean of residuals (the ablation of doc/design_notes.md).
 enum class Normal_height_peers
 {
   SIMILAR,   // the search window minus the own patch, Gaussian weights on descriptor distance

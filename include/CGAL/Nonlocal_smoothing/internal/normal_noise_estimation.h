@@ -28,7 +28,7 @@ inline double median_of(std::vector<double> v)
 // residual. Smooth patches, the majority, fit a quadric up to the noise, so the median ignores the
 // patches across sharp features, whose residuals also hold the shape. On a sampled surface with
 // Gaussian noise of standard deviation sigma this is within a few percent of sigma (see
-// research/NOTES.md), which lets every later scale follow the data instead of a user threshold.
+// doc/design_notes.md), which lets every later scale follow the data instead of a user threshold.
 inline double estimate_normal_noise(const std::vector<Height_fit>& fits)
 {
   std::vector<double> r(fits.size());
