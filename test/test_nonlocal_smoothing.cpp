@@ -251,6 +251,26 @@ static void callback_and_interruption(const NP& base)
     NL_CHECK(max_distance(b, pts) == 0.);
   }
 
+  // A callback that throws: the exception reaches the caller (on either tag) and the points stay.
+  for(int parallel = 0; parallel < 2; ++parallel)
+  {
+    std::vector<Point> t = pts;
+    const std::function<bool(double)> fail = [](double x) -> bool {
+      if(x > 0.2) throw std::runtime_error("callback failure");
+      return true; };
+    const auto np = NLP::combine(base, CGAL::parameters::callback(fail));
+    bool caught = false;
+    try
+    {
+      if(parallel)
+        CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(t, np);
+      else
+        CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(t, np);
+    }
+    catch(const std::runtime_error& e) { caught = std::string(e.what()) == "callback failure"; }
+    NL_CHECK(caught && max_distance(t, pts) == 0.);
+  }
+
   // A callback given as a temporary inside a pack built by combine(), capturing more than the small
   // buffer of std::function (so that its state is on the heap): the function must keep its own copy
   // for the whole run (a reference into the pack would dangle and crash here).

@@ -42,7 +42,28 @@ int main()
     progress.skip(3);
     progress.finish();
   }
+  {
+    // A callback that throws stops the run like `false`; finish() rethrows its exception.
+    NL::Progress<CGAL::Sequential_tag> progress([](double x) -> bool {
+      if(x >= 0.3) throw std::runtime_error("from the callback");
+      return true; }, 10);
+    int accepted = 0;
+    for(int i = 0; i < 10; ++i)
+      accepted += progress.advance() ? 1 : 0;
+    NL_CHECK(accepted == 3 && progress.stopped());
+    bool rethrown = false;
+    try { progress.finish(); } catch(const std::runtime_error&) { rethrown = true; }
+    NL_CHECK(rethrown);
+  }
 #ifdef CGAL_LINKED_WITH_TBB
+  {
+    // The same on the progress thread of Parallel_tag, where an escaping exception would terminate.
+    NL::Progress<CGAL::Parallel_tag> progress([](double) -> bool { throw std::runtime_error("thread"); }, 1000);
+    while(progress.advance()) {}
+    bool rethrown = false;
+    try { progress.finish(); } catch(const std::runtime_error&) { rethrown = true; }
+    NL_CHECK(rethrown && progress.stopped());
+  }
   {
     // The progress thread reports 1 at the end.
     std::vector<double> seen;

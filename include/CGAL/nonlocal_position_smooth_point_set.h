@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -259,6 +260,9 @@ nonlocal_position_smooth_point_set(PointRange& points,
   if(n <= k)
     throw std::invalid_argument(who + "need more than number_of_neighbors = " + std::to_string(k) +
                                 " distinct points, got " + std::to_string(n));
+  if(n > std::size_t((std::numeric_limits<NL::Index>::max)()))
+    throw std::invalid_argument(who + std::to_string(n) + " distinct points: more than the " +
+                                std::to_string(8 * sizeof(NL::Index)) + "-bit point indices can address");
   if(iterations == 0)
     throw std::invalid_argument(who + "number_of_iterations must be at least 1");
   if(!(radius >= 0.) || !std::isfinite(radius))

@@ -11,7 +11,9 @@
 
 #include <atomic>
 #include <cstddef>
+#include <exception>
 #include <functional>
+#include <mutex>
 #include <type_traits>
 #include <utility>
 
@@ -27,12 +29,14 @@ namespace internal {
 // given, so that function must outlive it (a reference to a temporary obtained from a named
 // parameter pack would dangle). The destructor stops and joins the progress thread of
 // `Parallel_tag`, so that an exception thrown by the pipeline does not destroy a joinable thread.
+// An exception thrown by the callback (on the progress thread of `Parallel_tag`, where it would
+// end in `std::terminate`) stops the run like a `false` and is rethrown by `finish()`.
 template <typename ConcurrencyTag>
 class Progress
 {
 public:
   Progress(std::function<bool(double)> callback, std::size_t total_work)
-    : m_callback(std::move(callback)), m_total(total_work), m_wrapper(m_callback, total_work)
+    : m_callback(guarded(std::move(callback))), m_total(total_work), m_wrapper(m_callback, total_work)
   {}
 
   Progress(const Progress&) = delete;
@@ -67,16 +71,41 @@ public:
 
   bool stopped() const { return m_stop.load(std::memory_order_relaxed); }
 
-  // Reports completion (the progress thread of `Parallel_tag` then reports 1 and ends) and joins.
+  // Reports completion (the progress thread of `Parallel_tag` then reports 1 and ends) and joins;
+  // rethrows what the callback threw, if it did.
   void finish()
   {
     if(!stopped())
       m_wrapper.advancement() = m_total;
     m_wrapper.join();
     m_joined = true;
+    if(m_error)
+      std::rethrow_exception(m_error);
   }
 
 private:
+  std::function<bool(double)> guarded(std::function<bool(double)> callback)
+  {
+    if(!callback)
+      return callback;
+    return [this, callback](double advancement) -> bool
+    {
+      try
+      {
+        return callback(advancement);
+      }
+      catch(...)
+      {
+        std::lock_guard<std::mutex> lock(m_error_mutex);
+        if(!m_error)
+          m_error = std::current_exception();
+        return false;
+      }
+    };
+  }
+
+  std::mutex m_error_mutex;
+  std::exception_ptr m_error;
   const std::function<bool(double)> m_callback;
   const std::size_t m_total;
   Point_set_processing_3::internal::Callback_wrapper<ConcurrencyTag> m_wrapper;
