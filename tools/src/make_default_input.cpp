@@ -10,9 +10,9 @@
 #include "point_set_io.h"
 
 #include <CGAL/Nonlocal_smoothing/support/mesh_sampling.h>
+#include <CGAL/Nonlocal_smoothing/support/smoothing_options.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
@@ -41,11 +41,24 @@ int main(int argc, char** argv)
   try
   {
     const std::string mesh_path = argv[1], prefix = argv[2];
-    const std::size_t n = argc == 6 ? std::strtoul(argv[3], nullptr, 10) : 20000;
-    const double noise = argc == 6 ? std::strtod(argv[4], nullptr) : 0.01;
-    const unsigned int seed = argc == 6 ? unsigned(std::strtoul(argv[5], nullptr, 10)) : 1;
-    if(n < 100 || !(noise >= 0))
-      throw std::invalid_argument("POINTS must be >= 100 and NOISE >= 0");
+    std::size_t n = 20000;
+    double noise = 0.01;
+    unsigned int seed = 1;
+    try
+    {
+      // The same strict number parsing as the tools' options: "-5" or "1e3x" is an error, not a value.
+      if(argc == 6)
+      {
+        n = std::size_t(S::parse_unsigned("POINTS", argv[3], 100, 1u << 30));
+        noise = S::parse_number("NOISE", argv[4], 0, true);
+        seed = unsigned(S::parse_unsigned("SEED", argv[5], 0, 0xffffffffu));
+      }
+    }
+    catch(const S::Option_error& e)
+    {
+      std::cerr << "make_default_input: error: " << e.what() << std::endl;
+      return 2;
+    }
 
     S::Surface_mesh mesh = S::read_mesh(mesh_path);
     std::vector<S::Point_3> clean = S::sample_mesh(mesh, n, seed);
