@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# The sanitizer job: bash scripts/run_sanitizer_tests.sh
+#
+# Builds the library tests, the command-line tool and its tests with AddressSanitizer and
+# UndefinedBehaviorSanitizer into their own build directory and runs them with CTest. Any sanitizer
+# report stops the test that hit it (halt/abort on the first error, no recovery), so it fails the
+# run. The benchmark programs, the examples and the demo plugin are not built. Left out of the run:
+# the quality tests on CGAL's meshes (tens of thousands of points, several minutes in a Release
+# build, beyond the job's budget under ASan) and the install check (it builds an outside project
+# with its own flags, nothing for the sanitizers to see).
+#
+# Installs the packages it needs (only the missing ones) as scripts/run_tests.sh does.
+# Environment: NONLOCAL_ASAN_BUILD_DIR (default build-asan), JOBS (default 2).
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+BUILD=${NONLOCAL_ASAN_BUILD_DIR:-$ROOT/build-asan}
+JOBS=${JOBS:-2}
+start=$(date +%s)
+
+PACKAGES=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev
+          libboost-program-options-dev)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=()
+  [ "$(id -u)" -eq 0 ] || SUDO=(sudo)
+  echo "installing: ${missing[*]}"
+  "${SUDO[@]}" apt-get update
+  "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+SANITIZE="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS="$SANITIZE" \
+  -DCMAKE_EXE_LINKER_FLAGS="$SANITIZE" -DCMAKE_SHARED_LINKER_FLAGS="$SANITIZE" \
+  -DNONLOCAL_BUILD_TESTS=ON -DNONLOCAL_BUILD_TOOLS=ON \
+  -DNONLOCAL_BUILD_EXAMPLES=OFF -DNONLOCAL_BUILD_BENCHMARKS=OFF -DNONLOCAL_BUILD_DEMO_PLUGIN=OFF
+cmake --build "$BUILD" -j "$JOBS"
+echo "sanitizer build done after $(( $(date +%s) - start )) s"
+
+# Every report goes to a file of its own as well as stopping its process: a test that runs the tool
+# and expects it to fail (bad input, bad options) would otherwise take a sanitizer abort for the
+# expected failure.
+REPORTS="$BUILD/sanitizer_reports"
+rm -rf "$REPORTS"
+mkdir -p "$REPORTS"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:halt_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1:log_path=$REPORTS/asan"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:abort_on_error=1:log_path=$REPORTS/ubsan"
+# Smaller inputs where a test reads a size from the environment (sanitized code is 2-5x slower).
+export NONLOCAL_SANITIZER_RUN=1
+
+cd "$BUILD"
+status=0
+ctest --output-on-failure --timeout 900 -j "$JOBS" -E '^(test_quality_real_data|install_and_use)$' || status=$?
+
+if [ -n "$(ls -A "$REPORTS")" ]; then
+  echo "sanitizer reports:"
+  for f in "$REPORTS"/*; do
+    echo "== $f"
+    cat "$f"
+  done
+  status=1
+fi
+echo "sanitizer job done after $(( $(date +%s) - start )) s"
+exit $status
