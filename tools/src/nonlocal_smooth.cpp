@@ -68,10 +68,10 @@ void check_paths(const T::Options& o)
 {
   const auto in_format = T::format_from_path(o.input);
   if(!in_format)
-    throw T::Usage_error("INPUT " + in_quotes(o.input) + ": unsupported extension (use .ply, .xyz, .pwn or .off)");
+    throw T::Usage_error("INPUT " + in_quotes(o.input) + ": " + T::unsupported_format_message(o.input));
   const auto out_format = T::format_from_path(o.output);
   if(!out_format)
-    throw T::Usage_error("OUTPUT " + in_quotes(o.output) + ": unsupported extension (use .ply, .xyz, .pwn or .off)");
+    throw T::Usage_error("OUTPUT " + in_quotes(o.output) + ": " + T::unsupported_format_message(o.output));
   if(o.ply_encoding != T::Ply_encoding::FOLLOW_INPUT && *out_format != T::File_format::PLY)
     throw T::Usage_error("--binary and --ascii apply to PLY output only");
 

@@ -191,6 +191,8 @@ bad_input)
   cp in.xyz in.txt
   expect_failure 2 "INPUT 'in.txt': unsupported extension" "${SMALL[@]}" in.txt out.xyz
   expect_failure 2 "OUTPUT 'out.obj': unsupported extension" "${SMALL[@]}" in.xyz out.obj
+  cp in.xyz scan.las
+  expect_failure 2 "INPUT 'scan.las': LAS/LAZ files are not supported" "${SMALL[@]}" scan.las out.xyz
   # Headers claiming more vertices than the file can hold: refused at once, nothing reserved.
   for n in 1000000000000 2147483648; do
     { printf 'ply\nformat ascii 1.0\nelement vertex %s\nproperty float x\nproperty float y\nproperty float z\nend_header\n' $n
