@@ -1,11 +1,18 @@
 // Stage 1: k-nearest-neighbour patches through CGAL's KD-tree equal a brute-force scan; the central
 // point comes first, also with duplicate points; the radius variant keeps to its ball; the leading
-// points of a wider patch are the narrower patch.
+// points of a wider patch are the narrower patch. Distinct but degenerate clouds of 200k points
+// (a grid, a line, a line through every binade) keep the KD-tree shallow enough for a small stack.
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
 #include "test_support.h"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 #include <random>
+#include <thread>
+#if defined(__unix__) || defined(__APPLE__)
+#include <pthread.h>
+#endif
 
 namespace NL = CGAL::Nonlocal_smoothing::internal;
 
@@ -17,6 +24,99 @@ static std::vector<Eigen::Vector3d> random_points(std::size_t n, unsigned seed)
   for(auto& q : p)
     q = Eigen::Vector3d(u(rng), u(rng), u(rng));
   return p;
+}
+
+// Runs `f` on a thread with a 1 MB stack, a quarter of a TBB worker's on 64-bit.
+static void run_on_small_stack(const std::function<void()>& f)
+{
+#if defined(__unix__) || defined(__APPLE__)
+  pthread_attr_t attributes;
+  pthread_attr_init(&attributes);
+  pthread_attr_setstacksize(&attributes, std::size_t(1) << 20);
+  pthread_t thread;
+  auto trampoline = [](void* arg) -> void* { (*static_cast<const std::function<void()>*>(arg))(); return nullptr; };
+  NL_CHECK(pthread_create(&thread, &attributes, trampoline, const_cast<std::function<void()>*>(&f)) == 0);
+  pthread_join(thread, nullptr);
+  pthread_attr_destroy(&attributes);
+#else
+  std::thread worker(f);
+  worker.join();
+#endif
+}
+
+// The patch of point i as a sorted set.
+static std::vector<NL::Index> sorted_patch(const NL::Patches& patches, std::size_t i)
+{
+  std::vector<NL::Index> row(patches.begin(i), patches.end(i));
+  std::sort(row.begin(), row.end());
+  return row;
+}
+
+// The squared distances from point i to its patch, sorted, equal those to its k nearest by brute
+// force (distances, not indices: equidistant neighbours make either choice right).
+static bool patch_is_nearest(const std::vector<Eigen::Vector3d>& pts, const NL::Patches& patches, std::size_t i)
+{
+  const std::size_t k = patches.sizes[i];
+  std::vector<double> all, mine;
+  for(const Eigen::Vector3d& q : pts)
+    all.push_back((q - pts[i]).squaredNorm());
+  std::partial_sort(all.begin(), all.begin() + std::ptrdiff_t(k), all.end());
+  all.resize(k);
+  for(const NL::Index* j = patches.begin(i); j != patches.end(i); ++j)
+    mine.push_back((pts[*j] - pts[i]).squaredNorm());
+  std::sort(mine.begin(), mine.end());
+  return mine == all && patches.begin(i)[0] == i;
+}
+
+// Degenerate distinct clouds of 200k points. Sliding-midpoint trees stay shallow on grids and
+// evenly spaced lines (depth ~16) and grow with the number of binades the points span (~1250 levels
+// over all 2098 of the doubles); none may overflow a small stack.
+static void degenerate_clouds()
+{
+  bool done = false;
+  run_on_small_stack([&]()
+  {
+    // A 448 x 448 planar grid, K = 5: the point and its 4 neighbours at distance 1 (the next are at
+    // sqrt(2)); border points have fewer at distance 1, so only interior ones are checked by hand.
+    const int side = 448;
+    std::vector<Eigen::Vector3d> grid;
+    for(int i = 0; i < side; ++i)
+      for(int j = 0; j < side; ++j)
+        grid.emplace_back(i, j, 0.);
+    const NL::Patches gp = NL::compute_patches<CGAL::Sequential_tag>(grid, 5, 0.);
+    std::size_t wrong = 0;
+    for(int i = 1; i + 1 < side; i += 7)
+      for(int j = 1; j + 1 < side; j += 5)
+      {
+        const NL::Index c = NL::Index(i * side + j);
+        std::vector<NL::Index> expected = { NL::Index(c - side), NL::Index(c - 1), c, NL::Index(c + 1), NL::Index(c + side) };
+        wrong += (sorted_patch(gp, c) == expected && gp.begin(c)[0] == c) ? 0 : 1;
+      }
+    NL_CHECK(wrong == 0);
+
+    // 200k evenly spaced points on a line, K = 3: the point and its two neighbours.
+    std::vector<Eigen::Vector3d> line;
+    for(int i = 0; i < 200000; ++i)
+      line.emplace_back(1e-3 * i, 2e-3 * i, 0.);
+    const NL::Patches lp = NL::compute_patches<CGAL::Sequential_tag>(line, 3, 0.);
+    wrong = 0;
+    for(NL::Index i = 1; i + 1 < line.size(); i += 997)
+      wrong += sorted_patch(lp, i) == std::vector<NL::Index>{ i - 1, i, i + 1 } ? 0 : 1;
+    NL_CHECK(wrong == 0);
+
+    // Points in 500 binades, 2^-b (1 + m 10^-3), against brute force (below 2^-511 squared
+    // distances underflow and every pair would be a tie).
+    std::vector<Eigen::Vector3d> binades;
+    for(int i = 0; i < 200000; ++i)
+      binades.emplace_back(std::ldexp(1. + 1e-3 * (i / 500), -(i % 500)), 0., 0.);
+    const NL::Patches bp = NL::compute_patches<CGAL::Sequential_tag>(binades, 4, 0.);
+    wrong = 0;
+    for(std::size_t i = 0; i < binades.size(); i += 9973)
+      wrong += patch_is_nearest(binades, bp, i) ? 0 : 1;
+    NL_CHECK(wrong == 0);
+    done = true;
+  });
+  NL_CHECK(done);
 }
 
 int main()
@@ -100,5 +200,7 @@ int main()
   NL_CHECK((mean - expected_mean).norm() < 1e-15);
   NL_CHECK((centred.col(0) - (pts[7] - mean)).norm() < 1e-15);
   NL_CHECK(centred.rowwise().sum().norm() < 1e-13);
+
+  degenerate_clouds();
   return nonlocal_test_result();
 }
