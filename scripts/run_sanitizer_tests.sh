@@ -4,7 +4,8 @@
 # Builds the library tests, the command-line tool and its tests with AddressSanitizer and
 # UndefinedBehaviorSanitizer into their own build directory and runs them with CTest. Any sanitizer
 # report stops the test that hit it (halt/abort on the first error, no recovery), so it fails the
-# run. The benchmark programs, the examples and the demo plugin are not built. Left out of the run:
+# run. The benchmark programs, the examples, the demo plugin and the header-compilation check are
+# not built. Left out of the run:
 # the quality tests on CGAL's meshes (tens of thousands of points, several minutes in a Release
 # build, beyond the job's budget under ASan) and the install check (it builds an outside project
 # with its own flags, nothing for the sanitizers to see).
@@ -33,12 +34,16 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 SANITIZE="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S "$ROOT" -B "$BUILD" -G "Unix Makefiles" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS="$SANITIZE" \
   -DCMAKE_EXE_LINKER_FLAGS="$SANITIZE" -DCMAKE_SHARED_LINKER_FLAGS="$SANITIZE" \
   -DNONLOCAL_BUILD_TESTS=ON -DNONLOCAL_BUILD_TOOLS=ON \
   -DNONLOCAL_BUILD_EXAMPLES=OFF -DNONLOCAL_BUILD_BENCHMARKS=OFF -DNONLOCAL_BUILD_DEMO_PLUGIN=OFF
-cmake --build "$BUILD" -j "$JOBS"
+# Only what the run needs: not the header-compilation check (no code to run), the quality test or
+# the main job's helpers. Every other target of the build is a test, the tool or their libraries.
+SKIP='^(all|clean|depend|edit_cache|rebuild_cache|install|install/local|install/strip|list_install_components|test|nonlocal_header_check|test_quality_real_data|make_default_input|evaluate_smoothing)$'
+mapfile -t TARGETS < <(cmake --build "$BUILD" --target help | sed -n 's/^\.\.\. \([^ ]*\).*/\1/p' | grep -E -v "$SKIP")
+cmake --build "$BUILD" -j "$JOBS" --target "${TARGETS[@]}"
 echo "sanitizer build done after $(( $(date +%s) - start )) s"
 
 # Every report goes to a file of its own as well as stopping its process: a test that runs the tool

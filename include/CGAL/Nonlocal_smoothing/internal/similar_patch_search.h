@@ -50,9 +50,10 @@ double squared_descriptor_distance(const std::array<double, D>& a, const std::ar
 // stays bounded when the similar sets grow with the density of the cloud.
 //
 // Identical descriptors (identical patches: an exact lattice, a plane sampled on a grid) are one
-// point of the tree: CGAL's KD-tree cannot split a cell of identical points and recurses about once
-// per copy while building and searching, which overflows the stack at some tens of thousands of
-// copies (sooner on a worker thread). Each tree point stands for a group of patches, in increasing
+// point of the tree: CGAL's KD-tree cannot split a cell of identical points and peels them off one
+// level at a time, a tree as deep as the copies are many, built in quadratic time (10 s for 20k
+// copies) and recursed through by the build and the searches until the stack overflows (at ~200k
+// copies on an 8 MB stack, sooner on a worker thread). Each tree point stands for a group of patches, in increasing
 // index, with consecutive search positions; a query expands the groups it reports. Without identical
 // descriptors every group is one patch and the tree, the positions and the results are those of a
 // tree built over the patches themselves.
