@@ -45,3 +45,6 @@ if(NONLOCAL_BUILD_TESTS)
            COMMAND nonlocal_quality_benchmark --quick --out ${CMAKE_CURRENT_BINARY_DIR}/quick_results)
   set_tests_properties(benchmark.quick PROPERTIES TIMEOUT 180 LABELS benchmark)
 endif()
+
+# The PUNet protocol of the denoising literature (its own data, tables and quick test).
+add_subdirectory(punet)
