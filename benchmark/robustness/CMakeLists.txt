@@ -1,0 +1,26 @@
+# What repeated positions cost (duplicate_cost.cpp). Built with the benchmarks when added as a
+# subdirectory, or on its own: cmake -S benchmark/robustness -B build-robustness.
+cmake_minimum_required(VERSION 3.16)
+project(CGAL_nonlocal_smoothing_robustness_benchmark LANGUAGES CXX)
+
+if(NOT TARGET CGAL_nonlocal_smoothing)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+  endif()
+  find_package(CGAL 5.5 REQUIRED)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  include(CGAL_Eigen3_support)
+  find_package(TBB QUIET)
+  include(CGAL_TBB_support)
+  add_library(CGAL_nonlocal_smoothing INTERFACE)
+  target_include_directories(CGAL_nonlocal_smoothing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
+  target_link_libraries(CGAL_nonlocal_smoothing INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+  if(TARGET CGAL::TBB_support)
+    target_link_libraries(CGAL_nonlocal_smoothing INTERFACE CGAL::TBB_support)
+  endif()
+endif()
+
+add_executable(duplicate_cost duplicate_cost.cpp)
+target_link_libraries(duplicate_cost PRIVATE CGAL_nonlocal_smoothing)
