@@ -1,11 +1,14 @@
 // Stage 3: the KD-tree fuzzy-sphere search in descriptor space returns exactly the brute-force
 // set {j : |v_i - v_j| < theta}, and the cap keeps the nearest ones, also when tens of thousands of
 // descriptors are identical (which a KD-tree over the patches themselves cannot split: it recursed
-// once per copy and overflowed the stack).
+// once per copy and overflowed the stack). With NONLOCAL_SANITIZER_RUN set (the sanitizer job),
+// 50k copies instead of 200k: still far deeper than a tree over the patches could go on the 1 MB
+// stack the search runs on.
 #include <CGAL/Nonlocal_smoothing/internal/similar_patch_search.h>
 #include "test_support.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <random>
 #include <functional>
 #include <thread>
@@ -55,7 +58,7 @@ static void check_identical_descriptors()
 {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0., 1.);
-  const std::size_t copies = 200000;
+  const std::size_t copies = std::getenv("NONLOCAL_SANITIZER_RUN") != nullptr ? 50000 : 200000;
   const Search::Descriptor repeated = {{ 0.25, 0.125, 0.0625 }};
   std::vector<Search::Descriptor> v;
   for(std::size_t i = 0; i < 2000; ++i)
@@ -78,7 +81,7 @@ static void check_identical_descriptors()
   while(v[a_second] != second)
     ++a_second;
   std::vector<std::size_t> queries = { first_copy, last_copy, a_second };
-  for(std::size_t i = 0; i < v.size(); i += 4999)
+  for(std::size_t i = 0; i < v.size(); i += v.size() / 40)
     queries.push_back(i);
 
   bool done = false;
