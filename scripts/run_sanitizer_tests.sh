@@ -54,7 +54,8 @@ rm -rf "$REPORTS"
 mkdir -p "$REPORTS"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:halt_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1:log_path=$REPORTS/asan"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:abort_on_error=1:log_path=$REPORTS/ubsan"
-# Smaller inputs where a test reads a size from the environment (sanitized code is 2-5x slower).
+# Smaller inputs where a test reads a size from the environment (test_hostile_input,
+# test_similar_patch_search): sanitized code runs 5 to 20 times slower.
 export NONLOCAL_SANITIZER_RUN=1
 
 cd "$BUILD"
