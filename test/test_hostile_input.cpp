@@ -150,6 +150,10 @@ static void scaled(const NP& np, const char* name, double s, const Eigen::Vector
   }
   NL_CHECK(all_finite(big_out));
   NL_CHECK(std::isfinite(st.bounding_box_diagonal) == (s < 1e307));
+  // Displacements are measured in the normalised frame and converted back: finite at every scale.
+  NL_CHECK(std::isfinite(st.mean_displacement) && st.mean_displacement > 0.);
+  for(const NL::Iteration_statistics& it : st.iterations)
+    NL_CHECK(std::isfinite(it.mean_displacement) && std::isfinite(it.max_displacement));
   const double diagonal = 2. * std::sqrt(3.); // about, at unit scale
   std::vector<double> err;
   for(std::size_t i = 0; i < unit.size(); ++i)

@@ -37,7 +37,8 @@ namespace Nonlocal_smoothing {
 namespace internal {
 
 // Moves every input point to the smoothed position of its distinct position, back in the input's
-// frame; returns the mean distance moved.
+// frame; returns the mean distance moved (measured in the normalised frame, so that it does not
+// overflow for huge coordinates).
 template <typename PointRange, typename PointMap>
 double write_positions(PointRange& points, PointMap point_map, const Normalized_frame& frame,
                        const Distinct_positions& distinct, const std::vector<Eigen::Vector3d>& smoothed)
@@ -48,12 +49,10 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
   for(auto it = points.begin(); it != points.end(); ++it, ++i)
   {
     const Eigen::Vector3d p = frame.to_input(smoothed[distinct[i]]);
-    const auto& old = get(point_map, *it);
-    sum_move += (p - Eigen::Vector3d(CGAL::to_double(old.x()), CGAL::to_double(old.y()),
-                                     CGAL::to_double(old.z()))).norm();
+    sum_move += (smoothed[distinct[i]] - frame.points()[i]).norm();
     put(point_map, *it, Point(p.x(), p.y(), p.z()));
   }
-  return i > 0 ? sum_move / double(i) : 0.;
+  return i > 0 ? frame.to_input_length(sum_move / double(i)) : 0.;
 }
 
 } // namespace internal
@@ -288,18 +287,18 @@ nonlocal_position_smooth_point_set(PointRange& points,
   if(variant == Variant::PAPER)
   {
     paper.k = k;
-    paper.radius = radius / frame.diagonal();
+    paper.radius = frame.to_normalized_length(radius);
     paper.iterations = iterations;
     stats.similarity_threshold = paper.theta;
-    done = NL::paper_pipeline<ConcurrencyTag>(positions, paper, rpca, progress, frame.diagonal(), stats);
+    done = NL::paper_pipeline<ConcurrencyTag>(positions, paper, rpca, progress, frame, stats);
   }
   else
   {
     improved.k = k;
-    improved.radius = radius / frame.diagonal();
+    improved.radius = frame.to_normalized_length(radius);
     improved.iterations = iterations;
     stats.peer_window_size = improved.window;
-    done = NL::improved_pipeline<ConcurrencyTag>(positions, improved, progress, frame.diagonal(), stats);
+    done = NL::improved_pipeline<ConcurrencyTag>(positions, improved, progress, frame, stats);
   }
   progress.finish();
 

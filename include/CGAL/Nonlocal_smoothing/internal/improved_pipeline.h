@@ -117,10 +117,10 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Imp
 
 // The improved filter: `settings.iterations` times `improved_iteration()`. Three units of progress
 // per point and iteration. Returns false, with `positions` unspecified, if the callback stopped it;
-// `unit` converts distances to the input's units.
+// `frame` converts distances to the input's units.
 template <typename ConcurrencyTag>
 bool improved_pipeline(std::vector<Eigen::Vector3d>& positions, const Improved_settings& settings,
-                       Progress<ConcurrencyTag>& progress, double unit,
+                       Progress<ConcurrencyTag>& progress, const Normalized_frame& frame,
                        CGAL::Nonlocal_smoothing::Statistics& stats)
 {
   auto advance = [&progress]() { return progress.advance(); };
@@ -131,7 +131,7 @@ bool improved_pipeline(std::vector<Eigen::Vector3d>& positions, const Improved_s
     CGAL::Nonlocal_smoothing::Iteration_statistics is;
     if(!improved_iteration<ConcurrencyTag>(positions, settings, advance, updated, peer_count, is.times))
       return false;
-    record_iteration(positions, updated, peer_count, unit, is);
+    record_iteration(positions, updated, peer_count, frame, is);
     positions.swap(updated);
     stats.iterations.push_back(is);
     ++stats.iterations_done;

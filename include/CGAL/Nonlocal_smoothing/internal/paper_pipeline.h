@@ -48,10 +48,10 @@ struct Paper_settings
 // descriptors and a descriptor-space search for the patches within theta (once with scheme 2),
 // canonical frames, then every point moves to the mean of the flipped, aligned central points of its
 // similar patches. Three units of progress per point and iteration. Returns false, with `positions`
-// unspecified, if the callback stopped it; `unit` converts distances to the input's units.
+// unspecified, if the callback stopped it; `frame` converts distances to the input's units.
 template <typename ConcurrencyTag, typename RpcaTraits>
 bool paper_pipeline(std::vector<Eigen::Vector3d>& positions, const Paper_settings& settings,
-                    const RpcaTraits& rpca, Progress<ConcurrencyTag>& progress, double unit,
+                    const RpcaTraits& rpca, Progress<ConcurrencyTag>& progress, const Normalized_frame& frame,
                     CGAL::Nonlocal_smoothing::Statistics& stats)
 {
   using CGAL::Nonlocal_smoothing::Iteration_scheme;
@@ -104,7 +104,7 @@ bool paper_pipeline(std::vector<Eigen::Vector3d>& positions, const Paper_setting
     if(progress.stopped())
       return false;
 
-    record_iteration(positions, updated, similar_count, unit, is);
+    record_iteration(positions, updated, similar_count, frame, is);
     positions.swap(updated);
     stats.iterations.push_back(is);
     ++stats.iterations_done;
