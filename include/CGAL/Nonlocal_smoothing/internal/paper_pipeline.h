@@ -104,10 +104,7 @@ bool paper_pipeline(std::vector<Eigen::Vector3d>& positions, const Paper_setting
     if(progress.stopped())
       return false;
 
-    record_iteration(positions, updated, similar_count, frame, is);
-    positions.swap(updated);
-    stats.iterations.push_back(is);
-    ++stats.iterations_done;
+    finish_iteration(positions, updated, similar_count, frame, is, stats);
   }
   return true;
 }
