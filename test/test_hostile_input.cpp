@@ -8,7 +8,6 @@
 // the copies, the scales and the two-position cloud are the same.
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/nonlocal_position_smooth_point_set.h>
-#include "test_clouds.h"
 #include "test_support.h"
 
 #include <Eigen/Core>
@@ -38,6 +37,24 @@ static const auto paper_capped = NLP::combine(NLP::number_of_neighbors(16u), NLP
                                               NLP::variant(NL::Variant::PAPER));
 static const auto improved = NLP::number_of_neighbors(16u);
 
+// A noisy unit sphere around `centre`, scaled by `scale`.
+static std::vector<Point> noisy_sphere(std::size_t n, unsigned seed, const Eigen::Vector3d& centre = Eigen::Vector3d(3., -2., 5.),
+                                       double scale = 1.)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<Point> pts;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    Eigen::Vector3d d(g(rng), g(rng), g(rng));
+    d.normalize();
+    d += 0.02 * Eigen::Vector3d(g(rng), g(rng), g(rng));
+    const Eigen::Vector3d p = scale * (centre + d);
+    pts.emplace_back(p.x(), p.y(), p.z());
+  }
+  return pts;
+}
+
 static bool all_finite(const std::vector<Point>& pts)
 {
   return std::all_of(pts.begin(), pts.end(), [](const Point& p)
@@ -66,7 +83,7 @@ template <typename NP>
 static void many_copies(const NP& np, const char* name, const Point& repeated, bool in_cloud)
 {
   const std::size_t copies = 100000;
-  std::vector<Point> cloud = noisy_sphere<Point>(cloud_size, 0.02, 1);
+  std::vector<Point> cloud = noisy_sphere(cloud_size, 1);
   if(!in_cloud)
     cloud.insert(cloud.begin() + 100, repeated); // the position once, as the reference
   std::vector<Point> reference = cloud;
@@ -113,7 +130,7 @@ static void many_copies(const NP& np, const char* name, const Point& repeated, b
 template <typename NP>
 static void scaled(const NP& np, const char* name, double s, const Eigen::Vector3d& centre)
 {
-  const std::vector<Point> unit = noisy_sphere<Point>(cloud_size, 0.02, 2, centre);
+  const std::vector<Point> unit = noisy_sphere(cloud_size, 2, centre);
   std::vector<Point> unit_out = unit;
   smooth<CGAL::Sequential_tag>(unit_out, np);
   std::vector<Point> big;
@@ -201,7 +218,7 @@ static void planar_grid(const NP& np, const char* name, int side)
 
 int main()
 {
-  const Point on_sphere = noisy_sphere<Point>(cloud_size, 0.02, 1)[17];
+  const Point on_sphere = noisy_sphere(cloud_size, 1)[17];
   many_copies(improved, "improved", on_sphere, true);
   many_copies(paper, "paper", on_sphere, true);
   many_copies(paper_capped, "paper, capped", on_sphere, true);

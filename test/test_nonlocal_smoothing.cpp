@@ -5,7 +5,6 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/nonlocal_position_smooth_point_set.h>
-#include "test_clouds.h"
 #include "test_support.h"
 
 #include <Eigen/Geometry>
@@ -20,6 +19,22 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
 typedef Epick::Point_3 Point;
 namespace NL = CGAL::Nonlocal_smoothing;
 namespace NLP = CGAL::Nonlocal_smoothing::parameters;
+
+// A noisy sphere of radius 1 around (3, -2, 5): its error is measurable without a mesh.
+static std::vector<Point> noisy_sphere(std::size_t n, double sigma, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<Point> pts;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    Eigen::Vector3d d(g(rng), g(rng), g(rng));
+    d.normalize();
+    d += sigma * Eigen::Vector3d(g(rng), g(rng), g(rng));
+    pts.emplace_back(3. + d.x(), -2. + d.y(), 5. + d.z());
+  }
+  return pts;
+}
 
 static double sphere_error(const std::vector<Point>& pts)
 {
@@ -52,7 +67,7 @@ static const auto improved = NLP::number_of_neighbors(20u);
 static void quality_and_statistics()
 {
   const auto& base = paper;
-  std::vector<Point> pts = noisy_sphere<Point>(3000, 0.02, 1);
+  std::vector<Point> pts = noisy_sphere(3000, 0.02, 1);
   const double before = sphere_error(pts);
   const NL::Statistics st = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(pts, base);
   const double after = sphere_error(pts);
@@ -76,7 +91,7 @@ static void quality_and_statistics()
 template <typename NP, typename Rescaled>
 static void equivariance(const NP& base, const Rescaled& rescaled)
 {
-  const std::vector<Point> pts = noisy_sphere<Point>(2000, 0.02, 3);
+  const std::vector<Point> pts = noisy_sphere(2000, 0.02, 3);
   const std::vector<Point> ref = smoothed(pts, base);
   const double diag = 3.5;
 
@@ -128,7 +143,7 @@ static void equivariance(const NP& base, const Rescaled& rescaled)
 static void schemes_and_cap()
 {
   const auto& base = paper;
-  const std::vector<Point> pts = noisy_sphere<Point>(2000, 0.02, 4);
+  const std::vector<Point> pts = noisy_sphere(2000, 0.02, 4);
   std::vector<Point> a = pts;
   const NL::Statistics s2 = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(a,
     NLP::combine(base, NLP::iteration_scheme(NL::Iteration_scheme::REUSE_FIRST_SEARCH).number_of_iterations(3u)));
@@ -169,7 +184,7 @@ static void schemes_and_cap()
 template <typename NP>
 static void point_types_and_kernels(const NP& base)
 {
-  const std::vector<Point> pts = noisy_sphere<Point>(800, 0.02, 5);
+  const std::vector<Point> pts = noisy_sphere(800, 0.02, 5);
   const std::vector<Point> ref = smoothed(pts, base);
 
   CGAL::Point_set_3<Point> ps;
@@ -214,7 +229,7 @@ static void point_types_and_kernels(const NP& base)
 template <typename NP>
 static void callback_and_interruption(const NP& base)
 {
-  const std::vector<Point> pts = noisy_sphere<Point>(1500, 0.02, 6);
+  const std::vector<Point> pts = noisy_sphere(1500, 0.02, 6);
   std::vector<double> seen;
   std::vector<Point> a = pts;
   const std::function<bool(double)> record = [&](double x) { seen.push_back(x); return true; };
@@ -278,7 +293,7 @@ static void callback_and_interruption(const NP& base)
 template <typename NP>
 static void bad_input(const NP& base)
 {
-  const std::vector<Point> pts = noisy_sphere<Point>(100, 0.02, 7);
+  const std::vector<Point> pts = noisy_sphere(100, 0.02, 7);
   auto run = [](std::vector<Point> v, auto np) { CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(v, np); };
   std::vector<Point> empty;
   NL_CHECK_THROWS(run(empty, base));
@@ -321,7 +336,7 @@ static void bad_input(const NP& base)
 template <typename NP>
 static void repeated_points(const NP& base)
 {
-  const std::vector<Point> pts = noisy_sphere<Point>(600, 0.02, 9);
+  const std::vector<Point> pts = noisy_sphere(600, 0.02, 9);
   std::vector<Point> dup;
   std::vector<std::size_t> source;
   for(std::size_t i = 0; i < pts.size(); ++i)
@@ -349,7 +364,7 @@ static void repeated_points(const NP& base)
 // rejected by name; the improved variant's peer window is a parameter.
 static void variants_and_their_parameters()
 {
-  std::vector<Point> pts = noisy_sphere<Point>(3000, 0.02, 8);
+  std::vector<Point> pts = noisy_sphere(3000, 0.02, 8);
   const double before = sphere_error(pts);
   std::vector<Point> a = pts;
   const NL::Statistics st = CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(a);

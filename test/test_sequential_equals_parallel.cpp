@@ -3,7 +3,6 @@
 // (exit code 77, declared to CTest) instead of comparing the sequential code with itself.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/nonlocal_position_smooth_point_set.h>
-#include "test_clouds.h"
 #include "test_support.h"
 
 #include <iostream>
@@ -15,6 +14,21 @@ namespace NL = CGAL::Nonlocal_smoothing;
 namespace NLP = CGAL::Nonlocal_smoothing::parameters;
 
 #ifdef CGAL_LINKED_WITH_TBB
+static std::vector<Point> noisy_sphere(std::size_t n, double sigma, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<Point> pts;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    Eigen::Vector3d d(g(rng), g(rng), g(rng));
+    d.normalize();
+    d += sigma * Eigen::Vector3d(g(rng), g(rng), g(rng));
+    pts.emplace_back(3. + d.x(), -2. + d.y(), 5. + d.z());
+  }
+  return pts;
+}
+
 template <typename NP>
 static void check(const std::vector<Point>& pts, const NP& np, const char* what)
 {
@@ -35,7 +49,7 @@ int main()
   std::cout << "SKIP: built without TBB, CGAL::Parallel_tag has no parallel code to compare" << std::endl;
   return 77;
 #else
-  const std::vector<Point> pts = noisy_sphere<Point>(2500, 0.02, 2);
+  const std::vector<Point> pts = noisy_sphere(2500, 0.02, 2);
   const auto paper = NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::number_of_neighbors(20u),
                                   NLP::similarity_threshold(0.02), CGAL::parameters::number_of_iterations(2u));
   check(pts, NLP::combine(paper, NLP::iteration_scheme(NL::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES)),

@@ -131,7 +131,10 @@ bool improved_pipeline(std::vector<Eigen::Vector3d>& positions, const Improved_s
     CGAL::Nonlocal_smoothing::Iteration_statistics is;
     if(!improved_iteration<ConcurrencyTag>(positions, settings, advance, updated, peer_count, is.times))
       return false;
-    finish_iteration(positions, updated, peer_count, frame, is, stats);
+    record_iteration(positions, updated, peer_count, frame, is);
+    positions.swap(updated);
+    stats.iterations.push_back(is);
+    ++stats.iterations_done;
   }
   return true;
 }

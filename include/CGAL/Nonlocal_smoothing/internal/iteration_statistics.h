@@ -48,18 +48,6 @@ inline void record_iteration(const std::vector<Eigen::Vector3d>& before, const s
   stats.max_displacement = frame.to_input_length(max_move);
 }
 
-// Ends an iteration of either pipeline: records it in `stats` and makes `after` the current positions.
-inline void finish_iteration(std::vector<Eigen::Vector3d>& positions, std::vector<Eigen::Vector3d>& after,
-                             const std::vector<std::size_t>& similar, const Normalized_frame& frame,
-                             CGAL::Nonlocal_smoothing::Iteration_statistics& iteration,
-                             CGAL::Nonlocal_smoothing::Statistics& stats)
-{
-  record_iteration(positions, after, similar, frame, iteration);
-  positions.swap(after);
-  stats.iterations.push_back(iteration);
-  ++stats.iterations_done;
-}
-
 } // namespace internal
 } // namespace Nonlocal_smoothing
 } // namespace CGAL

@@ -104,7 +104,10 @@ bool paper_pipeline(std::vector<Eigen::Vector3d>& positions, const Paper_setting
     if(progress.stopped())
       return false;
 
-    finish_iteration(positions, updated, similar_count, frame, is, stats);
+    record_iteration(positions, updated, similar_count, frame, is);
+    positions.swap(updated);
+    stats.iterations.push_back(is);
+    ++stats.iterations_done;
   }
   return true;
 }
