@@ -19,7 +19,7 @@ BUILD=${NONLOCAL_ASAN_BUILD_DIR:-$ROOT/build-asan}
 JOBS=${JOBS:-2}
 start=$(date +%s)
 
-PACKAGES=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev
+PACKAGES=(g++ ninja-build cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev
           libboost-program-options-dev)
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -34,7 +34,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 SANITIZE="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-cmake -S "$ROOT" -B "$BUILD" -G "Unix Makefiles" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# Ninja builds the listed targets side by side; the Makefile generator would build them one by one.
+cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS="$SANITIZE" \
   -DCMAKE_EXE_LINKER_FLAGS="$SANITIZE" -DCMAKE_SHARED_LINKER_FLAGS="$SANITIZE" \
   -DNONLOCAL_BUILD_TESTS=ON -DNONLOCAL_BUILD_TOOLS=ON \
@@ -42,7 +43,7 @@ cmake -S "$ROOT" -B "$BUILD" -G "Unix Makefiles" -DCMAKE_BUILD_TYPE=RelWithDebIn
 # Only what the run needs: not the header-compilation check (no code to run), the quality test or
 # the main job's helpers. Every other target of the build is a test, the tool or their libraries.
 SKIP='^(all|clean|depend|edit_cache|rebuild_cache|install|install/local|install/strip|list_install_components|test|nonlocal_header_check|test_quality_real_data|make_default_input|evaluate_smoothing)$'
-mapfile -t TARGETS < <(cmake --build "$BUILD" --target help | sed -n 's/^\.\.\. \([^ ]*\).*/\1/p' | grep -E -v "$SKIP")
+mapfile -t TARGETS < <(cmake --build "$BUILD" --target help | sed -n 's/^\([^ :/]*\): phony$/\1/p' | grep -v '\.a$' | grep -E -v "$SKIP")
 cmake --build "$BUILD" -j "$JOBS" --target "${TARGETS[@]}"
 echo "sanitizer build done after $(( $(date +%s) - start )) s"
 

@@ -28,4 +28,4 @@ cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DNONLOCAL_BUILD_TESTS=O
   -DNONLOCAL_BUILD_EXAMPLES=ON -DNONLOCAL_BUILD_TOOLS=ON -DNONLOCAL_BUILD_BENCHMARKS=ON
 cmake --build "$BUILD" -j "$JOBS"
 cd "$BUILD"
-ctest --output-on-failure --timeout 900
+ctest --output-on-failure --timeout 900 -j "$JOBS"

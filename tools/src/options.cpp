@@ -74,8 +74,9 @@ non-local position based approach": similar patches anywhere in the cloud, found
 by RPCA descriptors within a threshold theta, aligned by octant flips and
 averaged in canonical frames.
 
-Formats (by extension, any letter case): .ply (ASCII or binary), .xyz, .pwn, .off.
-Normals, colours and every other per-point property are kept with their point.
+Formats (by extension, any letter case): .ply (ASCII or binary), .xyz, .pwn, .off,
+read and written by CGAL. PLY keeps every per-point property; XYZ, PWN and OFF keep
+normals. What the output cannot hold is named in a warning.
 Options not given take the library's defaults, printed in the summary; an option
 of the other variant is an error.
 )" << all_options() << R"(

@@ -4,8 +4,14 @@
 #include "point_set_io.h"
 #include "ply_header_check.h"
 
+#include <CGAL/IO/OFF/File_scanner_OFF.h>
 #include <CGAL/IO/PLY.h>
+#include <CGAL/Point_set_3/IO/OFF.h>
 #include <CGAL/Point_set_3/IO/PLY.h>
+#include <CGAL/Point_set_3/IO/XYZ.h>
+
+#include <boost/iostreams/filter/newline.hpp>
+#include <boost/iostreams/filtering_stream.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -30,30 +36,6 @@ namespace {
 using Index = Point_set::Index;
 
 std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
-
-std::vector<std::string> split_whitespace(const std::string& line)
-{
-  std::vector<std::string> tokens;
-  std::istringstream iss(line);
-  std::string t;
-  while(iss >> t)
-    tokens.push_back(t);
-  return tokens;
-}
-
-void strip_cr(std::string& line)
-{
-  if(!line.empty() && line.back() == '\r')
-    line.pop_back();
-}
-
-// strtod also accepts "nan" and "inf", which we want to report as non-finite, not as garbage.
-bool parse_number(const std::string& token, double& v)
-{
-  char* end = nullptr;
-  v = std::strtod(token.c_str(), &end);
-  return end != token.c_str() && *end == '\0';
-}
 
 [[noreturn]] void malformed(const std::string& path, const char* format, const std::string& what)
 {
@@ -95,165 +77,133 @@ std::uint64_t bytes_left(std::istream& in, std::uint64_t size)
   return pos < 0 || std::uint64_t(pos) > size ? 0 : size - std::uint64_t(pos);
 }
 
-void add_point(Point_set& points, const std::vector<double>& v, bool with_normal)
+// Every coordinate finite: CGAL's readers take what the stream gives.
+void check_finite(const std::string& path, const Point_set& points)
 {
-  Index i = *points.insert(Point_3(v[0], v[1], v[2]));
-  if(with_normal)
-    points.normal(i) = Vector_3(v[3], v[4], v[5]);
+  std::size_t n = 0;
+  for(Index i : points)
+  {
+    const Point_3& p = points.point(i);
+    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      throw Io_error("cannot read " + in_quotes(path) + ": point " + std::to_string(n) + " has a non-finite coordinate");
+    ++n;
+  }
 }
 
-// ---------------------------------------------------------------- XYZ / PWN
-// Lines "x y z [nx ny nz [more...]]"; '#' comments, blank lines and an optional first line holding
-// only the point count are skipped, as CGAL's reader does. Unlike CGAL's reader, columns after the
-// normal are kept ("column_7", ...), and every line must have as many values as the first one.
-constexpr std::size_t max_xyz_columns = 256;
-
-void read_xyz(const std::string& path, const char* format, std::istream& in, Point_set& points)
+// CGAL's point readers say why they stopped on std::cerr only: the message goes into the error.
+class Cerr_capture
 {
-  std::string line;
-  std::size_t line_number = 0, columns = 0;
-  std::vector<Point_set::Property_map<double> > extra;
-  std::vector<double> values;
-  bool first_data_line = true;
-  while(std::getline(in, line))
+public:
+  Cerr_capture() : m_old(std::cerr.rdbuf(m_text.rdbuf())) {}
+  ~Cerr_capture() { std::cerr.rdbuf(m_old); }
+  std::string text() const
   {
-    ++line_number;
-    strip_cr(line);
-    const std::vector<std::string> tokens = split_whitespace(line);
-    if(tokens.empty() || tokens[0][0] == '#')
-      continue;
-    values.resize(tokens.size());
-    for(std::size_t t = 0; t < tokens.size(); ++t)
-      if(!parse_number(tokens[t], values[t]))
-        malformed(path, format, "line " + std::to_string(line_number) + ": " + in_quotes(tokens[t]) + " is not a number");
-    if(first_data_line)
-    {
-      first_data_line = false;
-      if(tokens.size() == 1 && tokens[0].find_first_not_of("0123456789") == std::string::npos)
-      {
-        first_data_line = true;   // the optional point count
-        continue;
-      }
-      columns = tokens.size();
-      if(columns < 3 || columns == 4 || columns == 5)
-        malformed(path, format, "line " + std::to_string(line_number) + ": " + std::to_string(columns) +
-                                " values, expected x y z [nx ny nz [...]]");
-      // Each column becomes a property map, found by name in a list: thousands would take hours.
-      if(columns > max_xyz_columns)
-        malformed(path, format, "line " + std::to_string(line_number) + ": " + std::to_string(columns) +
-                                " values, more than the " + std::to_string(max_xyz_columns) + " columns supported");
-      if(columns >= 6)
-        points.add_normal_map();
-      for(std::size_t c = 6; c < columns; ++c)
-        extra.push_back(points.add_property_map<double>("column_" + std::to_string(c + 1), 0.).first);
-    }
-    else if(tokens.size() != columns)
-      malformed(path, format, "line " + std::to_string(line_number) + ": " + std::to_string(tokens.size()) +
-                              " values, the first point line has " + std::to_string(columns));
-    for(int c = 0; c < 3; ++c)
-      if(!std::isfinite(values[c]))
-        throw Io_error("cannot read " + in_quotes(path) + ": line " + std::to_string(line_number) +
-                       ": non-finite coordinate " + in_quotes(tokens[c]));
-    add_point(points, values, columns >= 6);
-    const Index i = *(points.end() - 1);
-    for(std::size_t c = 6; c < columns; ++c)
-      extra[c - 6][i] = values[c];
+    std::string t = m_text.str();
+    while(!t.empty() && std::isspace(static_cast<unsigned char>(t.back())))
+      t.pop_back();
+    return t.compare(0, 6, "Error ") == 0 ? t.substr(6) : t;
   }
-  if(in.bad())
-    throw Io_error("cannot read " + in_quotes(path) + ": read error");
+
+private:
+  std::ostringstream m_text;
+  std::streambuf* m_old;
+};
+
+// ---------------------------------------------------------------- XYZ / PWN
+// CGAL's reader ("x y z [nx ny nz]" per line, '#' comments, an optional point count first). It
+// ignores values after the normal; the first point line tells whether there are any, so that the
+// tool can say they are not kept.
+std::size_t values_on_first_point_line(std::istream& in)
+{
+  const std::streamoff start = in.tellg();
+  std::string line;
+  std::size_t values = 0;
+  for(bool first = true; values == 0 && std::getline(in, line); first = false)
+  {
+    std::istringstream iss(line);
+    std::string t;
+    while(iss >> t && t[0] != '#')
+      ++values;
+    if(first && values == 1)
+      values = 0;   // the optional point count
+  }
+  in.clear();
+  in.seekg(start);
+  return values;
+}
+
+void read_xyz(const std::string& path, const char* format, std::istream& in, Point_set& points, Read_info& info)
+{
+  const std::size_t values = values_on_first_point_line(in);
+  // CGAL's reader takes the '\r' of a Windows line end for a value on a blank line: lines are read
+  // through Boost's newline filter.
+  boost::iostreams::filtering_istream lines;
+  lines.push(boost::iostreams::newline_filter(boost::iostreams::newline::posix));
+  lines.push(in);
+  bool ok = false;
+  std::string why;
+  {
+    Cerr_capture capture;
+    ok = CGAL::IO::read_XYZ(lines, points);
+    why = capture.text();
+  }
+  if(!ok || lines.bad() || in.bad())
+    malformed(path, format, why.empty() ? "read error" : why);
+  if(values > 6)
+    info.dropped.push_back("columns 7 to " + std::to_string(values) + " (" + format + " holds x y z [nx ny nz])");
+  check_finite(path, points);
 }
 
 // ---------------------------------------------------------------- OFF
-// The vertex part of [C][N]OFF: "x y z [nx ny nz] [r g b [a]]" on one line per vertex.
-// Faces are not point data; they are reported as dropped.
+// CGAL's OFF scanner (every variant of the header, ASCII and binary), vertices and normals only.
+// Faces are not point data and vertex colours are not read: CGAL 5.5's scan_color() indexes past
+// the values of an ASCII line holding fewer colour values than the header implies. Both are
+// reported as dropped. Counts the file cannot hold are refused before anything is reserved.
 void read_off(const std::string& path, std::istream& in, std::uint64_t file_size, Point_set& points, Read_info& info)
 {
-  std::string line;
-  std::size_t line_number = 0;
-  auto next_tokens = [&](std::vector<std::string>& tokens) {
-    while(std::getline(in, line))
-    {
-      ++line_number;
-      strip_cr(line);
-      line = line.substr(0, line.find('#'));
-      tokens = split_whitespace(line);
-      if(!tokens.empty())
-        return true;
-    }
-    return false;
-  };
-  auto where = [&] { return "line " + std::to_string(line_number); };
-
-  std::vector<std::string> tokens;
-  if(!next_tokens(tokens))
-    malformed(path, "OFF", "no header");
-  const std::string signature = tokens[0];
-  const std::size_t off_pos = signature.rfind("OFF");
-  if(off_pos == std::string::npos || off_pos + 3 != signature.size())
-    malformed(path, "OFF", where() + ": expected OFF, NOFF, COFF or CNOFF, got " + in_quotes(signature));
-  const std::string prefix = signature.substr(0, off_pos);
-  if(prefix.find_first_not_of("CN") != std::string::npos)
-    throw Io_error("cannot read " + in_quotes(path) + ": unsupported OFF variant " + in_quotes(signature));
-  const bool with_normals = prefix.find('N') != std::string::npos;
-  const bool with_colours = prefix.find('C') != std::string::npos;
-
-  tokens.erase(tokens.begin());
-  if(tokens.empty() && !next_tokens(tokens))
-    malformed(path, "OFF", "missing vertex and face counts");
-  double counts[3] = {0, 0, 0};
-  if(tokens.size() < 2 || tokens.size() > 3)
-    malformed(path, "OFF", where() + ": expected 'vertices faces edges'");
-  for(std::size_t t = 0; t < tokens.size(); ++t)
-    if(!parse_number(tokens[t], counts[t]) || counts[t] < 0 || counts[t] != std::floor(counts[t]) || counts[t] > 1e12)
-      malformed(path, "OFF", where() + ": " + in_quotes(tokens[t]) + " is not a count");
-  const std::size_t nv = static_cast<std::size_t>(counts[0]);
-  const std::size_t nf = static_cast<std::size_t>(counts[1]);
-  const std::size_t base = with_normals ? 6 : 3;
-  // A vertex line holds at least `base` values of one digit and a separator each: a count the file
-  // cannot hold is refused before anything is reserved for it.
+  CGAL::File_scanner_OFF scanner(in, false);
+  if(!in)
+    malformed(path, "OFF", "no [ST][C][N][4][n]OFF header with vertex, face and edge counts");
+  if(scanner.n_dimensional() && scanner.dimension() != 3)
+    throw Io_error("cannot read " + in_quotes(path) + ": " + std::to_string(scanner.dimension()) +
+                   "-dimensional OFF, only 3 dimensions are supported");
+  const std::size_t nv = scanner.size_of_vertices();
+  const std::size_t values = 3 + (scanner.is_homogeneous() ? 1 : 0);
+  const std::size_t per_vertex = scanner.binary() ? 4 * values * (scanner.has_normals() ? 2 : 1)
+                                                  : 2 * values;
   const std::uint64_t left = bytes_left(in, file_size);
-  if(nv > 0 && (nv - 1) > left / (2 * base))
+  if(nv > 0 && (nv - 1) > left / per_vertex)
     malformed(path, "OFF", "the header announces " + std::to_string(nv) + " vertices, more than the " +
                            std::to_string(left) + " bytes after it can hold");
-
-  if(with_normals)
+  if(scanner.has_normals())
     points.add_normal_map();
-  std::size_t colours = 0;
-  std::vector<Point_set::Property_map<double> > colour_maps;
   points.reserve(nv);
-  std::vector<double> values;
   for(std::size_t v = 0; v < nv; ++v)
   {
-    if(!next_tokens(tokens))
-      malformed(path, "OFF", "the header announces " + std::to_string(nv) + " vertices, the file has " + std::to_string(v));
-    values.resize(tokens.size());
-    for(std::size_t t = 0; t < tokens.size(); ++t)
-      if(!parse_number(tokens[t], values[t]))
-        malformed(path, "OFF", where() + ": " + in_quotes(tokens[t]) + " is not a number");
-    if(v == 0 && with_colours)
+    double x, y, z, w, nx = 0, ny = 0, nz = 0, nw = 1;
+    scanner.scan_vertex(x, y, z, w);
+    if(scanner.has_normals() && in)
+      scanner.scan_normal(nx, ny, nz, nw);
+    if(scanner.binary() && in)
     {
-      colours = tokens.size() > base ? tokens.size() - base : 0;
-      if(colours != 3 && colours != 4)
-        malformed(path, "OFF", where() + ": expected 3 or 4 colour values");
-      const char* names[4] = {"red", "green", "blue", "alpha"};
-      for(std::size_t c = 0; c < colours; ++c)
-        colour_maps.push_back(points.add_property_map<double>(names[c], 0.).first);
+      unsigned char r, g, b;
+      double u, t, tw;
+      if(scanner.has_colors())
+        scanner.scan_color(r, g, b);
+      scanner.scan_texture(u, t, tw);
     }
-    if(tokens.size() != base + colours)
-      malformed(path, "OFF", where() + ": " + std::to_string(tokens.size()) + " values, expected " +
-                             std::to_string(base + colours));
-    for(int c = 0; c < 3; ++c)
-      if(!std::isfinite(values[c]))
-        throw Io_error("cannot read " + in_quotes(path) + ": " + where() + ": non-finite coordinate " + in_quotes(tokens[c]));
-    add_point(points, values, with_normals);
-    const Index i = *(points.end() - 1);
-    for(std::size_t c = 0; c < colours; ++c)
-      colour_maps[c][i] = values[base + c];
+    if(!in)
+      malformed(path, "OFF", "the header announces " + std::to_string(nv) + " vertices, vertex " +
+                             std::to_string(v) + " is missing or not a number");
+    const Index i = *points.insert(Point_3(x / w, y / w, z / w));
+    if(scanner.has_normals())
+      points.normal(i) = Vector_3(nx / nw, ny / nw, nz / nw);
   }
-  if(nf > 0)
-    info.dropped.push_back(std::to_string(nf) + " faces");
-  if(in.bad())
-    throw Io_error("cannot read " + in_quotes(path) + ": read error");
+  if(scanner.has_colors())
+    info.dropped.push_back("vertex colours");
+  if(scanner.size_of_facets() > 0)
+    info.dropped.push_back(std::to_string(scanner.size_of_facets()) + " faces");
+  check_finite(path, points);
 }
 
 // ---------------------------------------------------------------- PLY
@@ -295,14 +245,7 @@ void read_ply(const std::string& path, std::istream& in, std::uint64_t file_size
   if(points.size() != h.vertex_count)
     malformed(path, "PLY", "the header announces " + std::to_string(h.vertex_count) + " vertices, read " +
                            std::to_string(points.size()));
-  std::size_t n = 0;
-  for(Index i : points)
-  {
-    const Point_3& p = points.point(i);
-    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
-      throw Io_error("cannot read " + in_quotes(path) + ": vertex " + std::to_string(n) + " has a non-finite coordinate");
-    ++n;
-  }
+  check_finite(path, points);
 }
 
 // ---------------------------------------------------------------- writing helpers
@@ -334,59 +277,6 @@ std::vector<std::string> extra_properties(const Point_set& points)
     if(p != "index" && p != "point" && p != "normal")
       names.push_back(p);
   return names;
-}
-
-// The "column_7", "column_8", ... properties, in order, as long as they are contiguous.
-std::vector<std::string> xyz_columns(const Point_set& points)
-{
-  std::vector<std::string> columns;
-  if(!points.has_normal_map())
-    return columns;
-  const std::vector<std::string> extra = extra_properties(points);
-  for(std::size_t c = 7;; ++c)
-  {
-    const std::string name = "column_" + std::to_string(c);
-    if(std::find(extra.begin(), extra.end(), name) == extra.end() || !numeric_property(points, name))
-      return columns;
-    columns.push_back(name);
-  }
-}
-
-std::vector<std::string> off_colours(const Point_set& points)
-{
-  std::vector<std::string> colours;
-  for(const char* name : {"red", "green", "blue", "alpha"})
-  {
-    if(!numeric_property(points, name))
-      break;
-    colours.push_back(name);
-  }
-  if(colours.size() < 3)
-    colours.clear();
-  return colours;
-}
-
-void write_text_values(std::ostream& os, const Point_set& points, Index i,
-                       const std::vector<std::function<double(Index)> >& extra)
-{
-  const Point_3& p = points.point(i);
-  os << p.x() << ' ' << p.y() << ' ' << p.z();
-  if(points.has_normal_map())
-  {
-    const Vector_3& n = points.normal(i);
-    os << ' ' << n.x() << ' ' << n.y() << ' ' << n.z();
-  }
-  for(const auto& f : extra)
-    os << ' ' << f(i);
-  os << '\n';
-}
-
-std::vector<std::function<double(Index)> > getters(const Point_set& points, const std::vector<std::string>& names)
-{
-  std::vector<std::function<double(Index)> > g;
-  for(const std::string& n : names)
-    g.push_back(numeric_property(points, n));
-  return g;
 }
 
 char g_temporary_path[4096] = {0};
@@ -465,8 +355,8 @@ Read_info read_point_set_file(const std::string& path, Point_set& points)
   switch(*format)
   {
     case File_format::PLY: read_ply(path, in, size, points, info); break;
-    case File_format::XYZ: read_xyz(path, "XYZ", in, points); break;
-    case File_format::PWN: read_xyz(path, "PWN", in, points); break;
+    case File_format::XYZ: read_xyz(path, "XYZ", in, points, info); break;
+    case File_format::PWN: read_xyz(path, "PWN", in, points, info); break;
     case File_format::OFF: read_off(path, in, size, points, info); break;
   }
   return info;
@@ -474,20 +364,10 @@ Read_info read_point_set_file(const std::string& path, Point_set& points)
 
 std::vector<std::string> properties_not_storable(const Point_set& points, File_format format)
 {
-  std::vector<std::string> kept;
-  if(format == File_format::PLY)
-  {
-    for(const std::string& p : extra_properties(points))
-      if(numeric_property(points, p))
-        kept.push_back(p);
-  }
-  else if(format == File_format::OFF)
-    kept = off_colours(points);
-  else
-    kept = xyz_columns(points);
+  // CGAL's XYZ, PWN and OFF writers store the points and their normals, PLY every numeric property.
   std::vector<std::string> lost;
   for(const std::string& p : extra_properties(points))
-    if(std::find(kept.begin(), kept.end(), p) == kept.end())
+    if(format != File_format::PLY || !numeric_property(points, p))
       lost.push_back(p);
   return lost;
 }
@@ -495,31 +375,27 @@ std::vector<std::string> properties_not_storable(const Point_set& points, File_f
 bool write_point_set_stream(std::ostream& os, const Point_set& points, File_format format,
                             bool ply_binary, const std::string& ply_comments)
 {
-  os.precision(17);
-  if(format == File_format::PLY)
+  // CGAL prints to std::cerr only when the stream is already bad; it stays quiet this way.
+  if(!os)
+    return false;
+  os.precision(17);   // text round trips are exact; CGAL's writers keep the stream's precision
+  bool ok = false;
+  switch(format)
   {
-    CGAL::IO::set_mode(os, ply_binary ? CGAL::IO::BINARY : CGAL::IO::ASCII);
-    // CGAL prints to std::cerr only when the stream is already bad; it stays quiet this way.
-    if(!os || !CGAL::IO::write_PLY(os, points, ply_comments, CGAL::parameters::stream_precision(17)))
-      return false;
-  }
-  else if(format == File_format::OFF)
-  {
-    const std::vector<std::string> colours = off_colours(points);
-    os << (colours.empty() ? "" : "C") << (points.has_normal_map() ? "N" : "") << "OFF\n"
-       << points.size() << " 0 0\n";
-    const auto g = getters(points, colours);
-    for(Index i : points)
-      write_text_values(os, points, i, g);
-  }
-  else
-  {
-    const auto g = getters(points, xyz_columns(points));
-    for(Index i : points)
-      write_text_values(os, points, i, g);
+    case File_format::PLY:
+      CGAL::IO::set_mode(os, ply_binary ? CGAL::IO::BINARY : CGAL::IO::ASCII);
+      ok = CGAL::IO::write_PLY(os, points, ply_comments);
+      break;
+    case File_format::XYZ:
+    case File_format::PWN:
+      // CGAL 5.5's write_XYZ() of a Point_set_3 without normals reads its missing normal map
+      // (a null dereference): such a set is written as the range of its points.
+      ok = points.has_normal_map() ? CGAL::IO::write_XYZ(os, points) : CGAL::IO::write_XYZ(os, points.points());
+      break;
+    case File_format::OFF: ok = CGAL::IO::write_OFF(os, points); break;
   }
   os.flush();
-  return bool(os);
+  return ok && bool(os);
 }
 
 void write_point_set_file_atomically(const std::string& link_path, const Point_set& points, File_format format,

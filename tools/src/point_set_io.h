@@ -43,16 +43,18 @@ struct Read_info
   std::vector<std::string> dropped;   // parts of the input that cannot be kept (PLY faces, ...)
 };
 
-// Reads any supported format into `points` (which must be empty). Per-point properties become
-// property maps of `points`: PLY properties under their own name and type, extra XYZ/PWN columns
-// as double maps "column_<n>" (1-based), OFF vertex colours as double maps red/green/blue[/alpha].
-// Throws Io_error for a missing, unreadable or malformed file and for non-finite coordinates.
+// Reads any supported format into `points` (which must be empty), with CGAL's readers: PLY
+// properties become property maps under their own name and type; XYZ/PWN give points and normals,
+// OFF points and normals (colours and faces are reported in Read_info::dropped, as are XYZ columns
+// after the normal). Throws Io_error for a missing, unreadable or malformed file and for non-finite
+// coordinates.
 Read_info read_point_set_file(const std::string& path, Point_set& points);
 
 // Names of the properties of `points` that `format` cannot store (they would be lost).
 std::vector<std::string> properties_not_storable(const Point_set& points, File_format format);
 
-// Writes `points` to `os` in `format`. Doubles are written with 17 significant digits, so text
+// Writes `points` to `os` in `format` with CGAL's writers (XYZ, PWN and OFF store points and
+// normals, PLY every numeric property). Doubles are written with 17 significant digits, so text
 // round trips are exact. Returns false if the stream failed.
 bool write_point_set_stream(std::ostream& os, const Point_set& points, File_format format,
                             bool ply_binary, const std::string& ply_comments);

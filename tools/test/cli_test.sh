@@ -148,8 +148,13 @@ text_formats)
   coordinates_changed in.xyz out.xyz || fail "no point moved (XYZ)"
   run "${SMALL[@]}" in.pwn out.pwn; expect_rc 0
   same_columns in.pwn out.pwn 4 6 || fail "PWN normals changed"
+  # XYZ holds x y z [nx ny nz]: further columns are named as not kept, and --in-place is refused.
   run "${SMALL[@]}" extra.xyz extra_out.xyz; expect_rc 0
-  same_columns extra.xyz extra_out.xyz 4 8 || fail "extra XYZ columns lost"
+  expect_err "warning: not kept from the input: columns 7 to 8"
+  same_columns extra.xyz extra_out.xyz 4 6 || fail "XYZ normals changed"
+  cp extra.xyz extra_copy.xyz
+  expect_failure 1 "cannot be kept; write to a new file instead of --in-place" "${SMALL[@]}" --in-place extra_copy.xyz
+  cmp -s extra.xyz extra_copy.xyz || fail "refused --in-place changed the input"
   run "${SMALL[@]}" in.off out.off; expect_rc 0
   head -2 out.off | tr '\n' ' ' | grep -q "^OFF 300 0 0" || fail "bad OFF header"
   # A UTF-8 byte order mark and CRLF line ends (Windows editors) are read as the plain file.
@@ -179,11 +184,13 @@ bad_input)
   printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n' > bad.ply
   expect_failure 1 "malformed PLY" "${SMALL[@]}" bad.ply out.xyz
   printf '1 2 3\n4 five 6\n' > word.xyz
-  expect_failure 1 "line 2: 'five' is not a number" "${SMALL[@]}" word.xyz out.xyz
+  expect_failure 1 "malformed XYZ file (line 2 of file (expected point coordinates))" "${SMALL[@]}" word.xyz out.xyz
   { head -5 in.xyz; echo "nan 0 0"; tail -n +6 in.xyz; } > nan.xyz
-  expect_failure 1 "line 6: non-finite coordinate 'nan'" "${SMALL[@]}" nan.xyz out.xyz
+  expect_failure 1 "malformed XYZ file (line 6 of file" "${SMALL[@]}" nan.xyz out.xyz
   printf 'OFF\n300 0 0\n0 0 0\n' > short.off
-  expect_failure 1 "announces 300 vertices" "${SMALL[@]}" short.off out.xyz
+  expect_failure 1 "announces 300 vertices, more than the 7 bytes after it can hold" "${SMALL[@]}" short.off out.xyz
+  { printf "OFF\n3 0 0\n0 0 0\n1 1 1\n"; } > short2.off
+  expect_failure 1 "announces 3 vertices, vertex 2 is missing" "${SMALL[@]}" short2.off out.xyz
   head -8 in.xyz > few.xyz
   expect_failure 1 "has 8 points, too few for K = 10" "${SMALL[@]}" few.xyz out.xyz
   for i in 1 2 3 4 5 6 7 8 9 10 11 12; do echo "1 2 3"; done > same.xyz
@@ -201,8 +208,12 @@ bad_input)
     { printf 'ply\nformat binary_little_endian 1.0\nelement vertex %s\nproperty float x\nproperty float y\nproperty float z\nend_header\n' $n
       head -c 240 /dev/zero; } > lying_binary.ply
     expect_failure 1 "announces $n items of element 'vertex', more than the 240 bytes" "${SMALL[@]}" lying_binary.ply out.xyz
+  done
+  # OFF counts are 32-bit integers for CGAL's scanner: larger ones are a malformed header.
+  for n in 1000000000000 2147483648 2147483647; do
     { printf 'OFF\n%s 0 0\n' $n; head -20 in.xyz; } > lying.off
-    expect_failure 1 "announces $n vertices, more than the" "${SMALL[@]}" lying.off out.xyz
+    if [ $n = 2147483647 ]; then message="announces $n vertices, more than the"; else message="malformed OFF file"; fi
+    expect_failure 1 "$message" "${SMALL[@]}" lying.off out.xyz
   done
   printf 'ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n1\n' > early.ply
   expect_failure 1 "property before any element" "${SMALL[@]}" early.ply out.xyz

@@ -150,7 +150,7 @@ std::vector<Seed> make_seeds()
   std::ostringstream xyz, extra, pwn, off, coff, cnoff;
   for(std::ostringstream* s : {&xyz, &extra, &pwn, &off, &coff, &cnoff})
     s->precision(17);
-  xyz << "# seed\n" << n << "\n";
+  xyz << n << "\n# seed\n";   // a point count is only recognised on the first line
   off << "OFF\n" << n << " 2 0\n";
   coff << "COFF " << n << " 1 0\n# colours with alpha\n";
   cnoff << "CNOFF\n" << n << " 0 0\n";

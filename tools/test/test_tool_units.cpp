@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 #include <fstream>
 #include <functional>
@@ -243,7 +244,7 @@ void test_ply_inputs()
   T::Point_set with_nan = make_points(10, false);
   with_nan.point(*(with_nan.begin() + 4)) = T::Point_3(1, std::numeric_limits<double>::quiet_NaN(), 0);
   T::write_point_set_file_atomically(path("nan.ply"), with_nan, T::File_format::PLY, true, "");
-  NL_CHECK(contains(read_error(path("nan.ply")), "vertex 4 has a non-finite coordinate"));
+  NL_CHECK(contains(read_error(path("nan.ply")), "point 4 has a non-finite coordinate"));
 }
 
 void test_xyz_and_pwn()
@@ -256,38 +257,57 @@ void test_xyz_and_pwn()
     const T::Point_set normals = make_points(300, true);
     NL_CHECK(same_points_and_normals(normals, write_and_read(normals, "normals" + ext, f, false)));
   }
-  // Extra columns after the normal are kept as column_7, column_8, ...
-  write_text(path("extra.xyz"), "# a comment\n3\n1 2 3 0 0 1 255 0.5\n4 5 6 0 1 0 128 0.25\n\n7 8 9 1 0 0 0 1e-3\n");
+  // CGAL's XYZ holds x y z [nx ny nz]: further columns are reported as not kept.
+  write_text(path("extra.xyz"), "3\n# a comment\n1 2 3 0 0 1 255 0.5\n4 5 6 0 1 0 128 0.25\n\n7 8 9 1 0 0 0 1e-3\n");
   T::Point_set ps;
-  T::read_point_set_file(path("extra.xyz"), ps);
+  const T::Read_info info = T::read_point_set_file(path("extra.xyz"), ps);
   NL_CHECK(ps.size() == 3 && ps.has_normal_map());
-  NL_CHECK(ps.property_map<double>("column_7").second && ps.property_map<double>("column_8").second);
-  NL_CHECK(T::properties_not_storable(ps, T::File_format::XYZ).empty());
-  const T::Point_set back = write_and_read(ps, "extra_back.xyz", T::File_format::XYZ, false);
-  NL_CHECK(same_points_and_normals(ps, back));
-  NL_CHECK(same_property<double>(ps, back, "column_7"));
-  NL_CHECK(same_property<double>(ps, back, "column_8"));
-  // ... and survive a trip through PLY.
-  const T::Point_set via_ply = write_and_read(ps, "extra.ply", T::File_format::PLY, true);
-  NL_CHECK(same_property<double>(ps, via_ply, "column_8"));
-
-  write_text(path("word.xyz"), "1 2 3\n1 two 3\n");
-  NL_CHECK(contains(read_error(path("word.xyz")), "line 2: 'two' is not a number"));
-  write_text(path("four.xyz"), "1 2 3 4\n");
-  NL_CHECK(contains(read_error(path("four.xyz")), "4 values"));
+  NL_CHECK(ps.point(*(ps.begin() + 2)) == T::Point_3(7, 8, 9) && ps.normal(*(ps.begin() + 1)) == T::Vector_3(0, 1, 0));
+  NL_CHECK(info.dropped.size() == 1 && contains(info.dropped[0], "columns 7 to 8"));
+  // Lines without a normal among lines with one read as a null normal.
   write_text(path("ragged.xyz"), "1 2 3\n1 2 3 0 0 1\n");
-  NL_CHECK(contains(read_error(path("ragged.xyz")), "line 2: 6 values"));
+  T::Point_set ragged;
+  T::read_point_set_file(path("ragged.xyz"), ragged);
+  NL_CHECK(ragged.size() == 2 && ragged.has_normal_map() && ragged.normal(*ragged.begin()) == CGAL::NULL_VECTOR);
+
+  // Windows line ends, blank lines among them.
+  write_text(path("crlf.xyz"), "1 2 3\r\n\r\n# c\r\n4 5 6 0 0 1\r\n");
+  T::Point_set crlf;
+  T::read_point_set_file(path("crlf.xyz"), crlf);
+  NL_CHECK(crlf.size() == 2 && crlf.point(*(crlf.begin() + 1)) == T::Point_3(4, 5, 6));
+  NL_CHECK(crlf.has_normal_map() && crlf.normal(*(crlf.begin() + 1)) == T::Vector_3(0, 0, 1));
+
+  // CGAL's reader names the line it stopped at.
+  write_text(path("word.xyz"), "1 2 3\n1 two 3\n");
+  NL_CHECK(contains(read_error(path("word.xyz")), "malformed XYZ file (line 2 of file (expected point coordinates))"));
+  write_text(path("four.xyz"), "1 2 3 4\n");
+  NL_CHECK(contains(read_error(path("four.xyz")), "line 1 of file (incomplete normal coordinates)"));
   write_text(path("nan.xyz"), "1 2 3\nnan 2 3\n");
-  NL_CHECK(contains(read_error(path("nan.xyz")), "line 2: non-finite coordinate 'nan'"));
+  NL_CHECK(contains(read_error(path("nan.xyz")), "line 2 of file"));
   write_text(path("inf.pwn"), "1 2 3 0 0 1\n1 -inf 3 0 0 1\n");
-  NL_CHECK(contains(read_error(path("inf.pwn")), "non-finite"));
+  NL_CHECK(contains(read_error(path("inf.pwn")), "malformed PWN file (line 2"));
+  write_text(path("huge.xyz"), "1 2 3\n1 1e999 3\n");
+  NL_CHECK(contains(read_error(path("huge.xyz")), "line 2"));
   std::string wide = "1 2 3 0 0 1";
   for(int c = 0; c < 300; ++c)
     wide += " 7";
-  write_text(path("wide.xyz"), wide + "\n");
-  NL_CHECK(contains(read_error(path("wide.xyz")), "306 values, more than the 256 columns supported"));
+  write_text(path("wide.xyz"), wide + "\n" + wide + "\n");
+  T::Point_set wide_points;
+  NL_CHECK(contains(T::read_point_set_file(path("wide.xyz"), wide_points).dropped.at(0), "columns 7 to 306"));
   write_text(path("bin.xyz"), std::string("\x01\x02\x03\x00\xff", 5));
   NL_CHECK(contains(read_error(path("bin.xyz")), "malformed XYZ"));
+}
+
+// Big-endian 32-bit words of a binary OFF file.
+std::string big_endian(std::uint32_t v)
+{
+  return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+}
+std::string big_endian(float f)
+{
+  std::uint32_t v;
+  std::memcpy(&v, &f, 4);
+  return big_endian(v);
 }
 
 void test_off()
@@ -298,33 +318,44 @@ void test_off()
   NL_CHECK(same_points_and_normals(normals, write_and_read(normals, "normals.off", T::File_format::OFF, false)));
   NL_CHECK(read_text(path("normals.off")).compare(0, 5, "NOFF\n") == 0);
 
-  // Colours (COFF) are kept; faces are reported as dropped; counts may share the signature's line.
+  // Colours and faces are reported as not kept; counts may share the signature's line.
   write_text(path("colour.off"), "COFF 3 1 0\n# comment\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 128\n3 0 1 2\n");
   T::Point_set ps;
   const T::Read_info info = T::read_point_set_file(path("colour.off"), ps);
-  NL_CHECK(ps.size() == 3);
-  NL_CHECK(info.dropped.size() == 1);
-  NL_CHECK(T::properties_not_storable(ps, T::File_format::OFF).empty());
-  const T::Point_set back = write_and_read(ps, "colour_back.off", T::File_format::OFF, false);
-  NL_CHECK(same_property<double>(ps, back, "red") && same_property<double>(ps, back, "alpha"));
-  NL_CHECK(read_text(path("colour_back.off")).compare(0, 5, "COFF\n") == 0);
-
+  NL_CHECK(ps.size() == 3 && ps.point(*(ps.begin() + 1)) == T::Point_3(1, 0, 0));
+  NL_CHECK(info.dropped.size() == 2 && info.dropped[0] == "vertex colours" && info.dropped[1] == "1 faces");
   write_text(path("cn.off"), "CNOFF\n2 0 0\n0 0 0 0 0 1 1 2 3\n1 0 0 0 1 0 4 5 6\n");
   T::Point_set cn;
   T::read_point_set_file(path("cn.off"), cn);
-  NL_CHECK(cn.has_normal_map() && cn.property_map<double>("blue").second);
-  NL_CHECK(same_property<double>(cn, write_and_read(cn, "cn_back.off", T::File_format::OFF, false), "blue"));
+  NL_CHECK(cn.size() == 2 && cn.has_normal_map() && cn.normal(*(cn.begin() + 1)) == T::Vector_3(0, 1, 0));
+  // Homogeneous coordinates are divided by w.
+  write_text(path("4d.off"), "4OFF\n1 0 0\n2 4 6 2\n");
+  T::Point_set homogeneous;
+  T::read_point_set_file(path("4d.off"), homogeneous);
+  NL_CHECK(homogeneous.size() == 1 && homogeneous.point(*homogeneous.begin()) == T::Point_3(1, 2, 3));
+  // Binary OFF: big-endian counts and floats.
+  std::string binary = "OFF BINARY\n" + big_endian(2u) + big_endian(0u) + big_endian(0u);
+  for(float v : {1.f, 2.f, 3.f, -4.f, 0.5f, 6.f})
+    binary += big_endian(v);
+  write_text(path("binary.off"), binary);
+  T::Point_set from_binary;
+  T::read_point_set_file(path("binary.off"), from_binary);
+  NL_CHECK(from_binary.size() == 2 && from_binary.point(*(from_binary.begin() + 1)) == T::Point_3(-4, 0.5, 6));
+  write_text(path("short_binary.off"), binary.substr(0, binary.size() - 4));
+  NL_CHECK(contains(read_error(path("short_binary.off")), "vertex 1 is missing"));
 
   write_text(path("sig.off"), "OFFX\n1 0 0\n0 0 0\n");
   NL_CHECK(contains(read_error(path("sig.off")), "malformed OFF"));
-  write_text(path("4d.off"), "4OFF\n1 0 0\n0 0 0 0\n");
-  NL_CHECK(contains(read_error(path("4d.off")), "unsupported OFF variant"));
+  write_text(path("5d.off"), "nOFF\n5\n1 0 0\n0 0 0 0 0\n");
+  NL_CHECK(contains(read_error(path("5d.off")), "5-dimensional OFF"));
   write_text(path("few.off"), "OFF\n3 0 0\n0 0 0\n1 1 1\n");
-  NL_CHECK(contains(read_error(path("few.off")), "announces 3 vertices, the file has 2"));
+  NL_CHECK(contains(read_error(path("few.off")), "announces 3 vertices, vertex 2 is missing"));
   write_text(path("counts.off"), "OFF\nthree 0 0\n");
-  NL_CHECK(contains(read_error(path("counts.off")), "not a count"));
-  write_text(path("nan.off"), "OFF\n2 0 0\n0 0 0\n0 nan 0\n");
-  NL_CHECK(contains(read_error(path("nan.off")), "non-finite"));
+  NL_CHECK(contains(read_error(path("counts.off")), "malformed OFF"));
+  write_text(path("word.off"), "OFF\n2 0 0\n0 0 0\n0 nan 0\n");
+  NL_CHECK(contains(read_error(path("word.off")), "vertex 1 is missing or not a number"));
+  write_text(path("w0.off"), "4OFF\n1 0 0\n1 2 3 0\n");
+  NL_CHECK(contains(read_error(path("w0.off")), "point 0 has a non-finite coordinate"));
 }
 
 // Headers that claim more than the file could hold fail at once, with a message, and before any
@@ -342,10 +373,9 @@ void test_lying_counts()
                          "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
     binary += std::string(24, '\0');
     write_text(path("huge_binary.ply"), binary);
-    write_text(path("huge.off"), "OFF\n" + n + " 0 0\n0 0 0\n1 1 1\n");
     write_text(path("huge_faces.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
                                        "property float z\nelement face " + n + "\nend_header\n1 2 3\n");
-    for(const char* f : {"huge_ascii.ply", "huge_binary.ply", "huge.off", "huge_faces.ply"})
+    for(const char* f : {"huge_ascii.ply", "huge_binary.ply", "huge_faces.ply"})
     {
       g_largest_allocation = 0;
       const std::string e = read_error(path(f));
@@ -355,6 +385,17 @@ void test_lying_counts()
       if(!contains(e, "more than the"))
         std::cerr << "  " << f << ": '" << e << "'" << std::endl;
     }
+  }
+
+  // OFF counts are 32-bit signed integers in CGAL's scanner: larger ones are a malformed header,
+  // the largest one a count the file cannot hold.
+  for(const std::string n : {"1000000000000", "2147483648", "2147483647"})
+  {
+    write_text(path("huge.off"), "OFF\n" + n + " 0 0\n0 0 0\n1 1 1\n");
+    g_largest_allocation = 0;
+    const std::string e = read_error(path("huge.off"));
+    NL_CHECK(contains(e, n == "2147483647" ? "announces 2147483647 vertices, more than the" : "malformed OFF"));
+    NL_CHECK(g_largest_allocation < (1u << 20));
   }
 
   // A list length of 2^31 - 1 in a binary file of a few bytes: CGAL would resize the list to it.
