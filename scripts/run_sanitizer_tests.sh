@@ -21,17 +21,7 @@ start=$(date +%s)
 
 PACKAGES=(g++ ninja-build cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev
           libboost-program-options-dev)
-missing=()
-for p in "${PACKAGES[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  SUDO=()
-  [ "$(id -u)" -eq 0 ] || SUDO=(sudo)
-  echo "installing: ${missing[*]}"
-  "${SUDO[@]}" apt-get update
-  "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
-fi
+bash "$ROOT/scripts/install_packages.sh" "${PACKAGES[@]}"
 
 SANITIZE="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 # Ninja builds the listed targets side by side; the Makefile generator would build them one by one.

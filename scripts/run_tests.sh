@@ -12,17 +12,7 @@ JOBS=${JOBS:-2}
 
 PACKAGES=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev libboost-program-options-dev
           python3 python3-numpy python3-matplotlib)
-missing=()
-for p in "${PACKAGES[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  SUDO=()
-  [ "$(id -u)" -eq 0 ] || SUDO=(sudo)
-  echo "installing: ${missing[*]}"
-  "${SUDO[@]}" apt-get update
-  "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
-fi
+bash "$ROOT/scripts/install_packages.sh" "${PACKAGES[@]}"
 
 cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DNONLOCAL_BUILD_TESTS=ON \
   -DNONLOCAL_BUILD_EXAMPLES=ON -DNONLOCAL_BUILD_TOOLS=ON -DNONLOCAL_BUILD_BENCHMARKS=ON

@@ -23,21 +23,7 @@ step() { printf '\n== %s\n' "$*"; }
 
 step "packages"
 PACKAGES=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev libboost-program-options-dev)
-missing=()
-for p in "${PACKAGES[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$p")
-  fi
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  SUDO=()
-  if [ "$(id -u)" -ne 0 ]; then SUDO=(sudo); fi
-  echo "installing: ${missing[*]}"
-  "${SUDO[@]}" apt-get update
-  "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
-else
-  echo "all installed: ${PACKAGES[*]}"
-fi
+bash "$ROOT/scripts/install_packages.sh" "${PACKAGES[@]}"
 
 step "build ($BUILD)"
 mkdir -p "$BUILD"
