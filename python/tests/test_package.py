@@ -1,0 +1,49 @@
+# Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+# SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+"""The package's files: type stubs that match the function, py.typed, docstrings."""
+
+import ast
+import pathlib
+
+import numpy as np
+import pytest
+
+import cgal_nonlocal_smoothing
+from cgal_nonlocal_smoothing import _core, smooth
+from conftest import noisy_cube
+
+PACKAGE = pathlib.Path(cgal_nonlocal_smoothing.__file__).parent
+
+
+def stub_keywords():
+    tree = ast.parse((PACKAGE / "_core.pyi").read_text())
+    overloads = [node for node in tree.body if isinstance(node, ast.FunctionDef) and node.name == "smooth"]
+    assert len(overloads) == 2
+    names = [[a.arg for a in o.args.kwonlyargs] for o in overloads]
+    assert names[0] == names[1]
+    assert [a.arg for a in overloads[0].args.args] == ["points"]
+    return names[0]
+
+
+def test_stub_and_marker_are_next_to_the_module():
+    assert (PACKAGE / "py.typed").is_file()
+    assert pathlib.Path(_core.__file__).parent == PACKAGE
+
+
+def test_every_stub_keyword_is_accepted_and_documented():
+    points = noisy_cube(200)
+    keywords = stub_keywords()
+    for name in keywords:
+        assert name + " :" in smooth.__doc__
+    improved = {k: v for k, v in dict(k=10, iterations=1, radius=0.0, peer_window=50, threads=1, progress=None,
+                                      return_statistics=False, variant="improved").items()}
+    paper = dict(variant="paper", k=10, theta=0.05, scheme=2, max_similar=30, descriptor_frame="input_axes")
+    assert set(improved) | set(paper) == set(keywords)
+    assert smooth(points, **improved).shape == (200, 3)
+    assert smooth(points, **paper).shape == (200, 3)
+
+
+def test_version_and_docstrings():
+    assert cgal_nonlocal_smoothing.__version__.count(".") == 2
+    assert smooth.__doc__.startswith("smooth(points, *, variant=\"default\"")
+    assert "ValueError" in smooth.__doc__ and "Cancelled" in smooth.__doc__
