@@ -6,6 +6,8 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(Python 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
+# For the install check of test/.
+set(NONLOCAL_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "The Python the module is built for")
 set(NONLOCAL_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 set(_package_dir ${NONLOCAL_PYTHON_DIR}/cgal_nonlocal_smoothing)
 set(NONLOCAL_PYTHON_INSTALL_DIR

@@ -2,8 +2,10 @@
 # The test command: bash scripts/run_tests.sh
 #
 # On a fresh Debian machine: installs the packages the tests need (only the missing ones), configures
-# and builds everything (library tests, examples, tools, benchmark programs) into build/, and runs
-# the whole CTest suite. Environment: NONLOCAL_BUILD_DIR (default build), JOBS (default 2).
+# and builds everything (library tests, examples, tools, benchmark programs, the Python module) into
+# build/, and runs the whole CTest suite. Environment: NONLOCAL_BUILD_DIR (default build), JOBS
+# (default 2). The Python module is built for Debian's python3, which has the Debian packages above
+# (not for another python3 that may come first on PATH).
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -11,7 +13,7 @@ BUILD=${NONLOCAL_BUILD_DIR:-$ROOT/build}
 JOBS=${JOBS:-2}
 
 PACKAGES=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev libboost-program-options-dev
-          python3 python3-numpy python3-matplotlib)
+          python3 python3-numpy python3-matplotlib python3-dev pybind11-dev python3-pytest)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -25,7 +27,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DNONLOCAL_BUILD_TESTS=ON \
-  -DNONLOCAL_BUILD_EXAMPLES=ON -DNONLOCAL_BUILD_TOOLS=ON -DNONLOCAL_BUILD_BENCHMARKS=ON
+  -DNONLOCAL_BUILD_EXAMPLES=ON -DNONLOCAL_BUILD_TOOLS=ON -DNONLOCAL_BUILD_BENCHMARKS=ON \
+  -DNONLOCAL_BUILD_PYTHON=ON -DPython_EXECUTABLE=/usr/bin/python3
 cmake --build "$BUILD" -j "$JOBS"
 cd "$BUILD"
 ctest --output-on-failure --timeout 900

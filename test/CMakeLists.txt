@@ -34,10 +34,15 @@ if(TARGET nonlocal_support)
   nonlocal_add_test(test_quality_real_data nonlocal_support)
 endif()
 
-# The installed package, used by an outside project through find_package().
+# The installed package, used by an outside project through find_package(); with the Python
+# module, the installed module is imported too.
+set(_install_check_python)
+if(NONLOCAL_BUILD_PYTHON)
+  set(_install_check_python ${NONLOCAL_PYTHON_EXECUTABLE} ${NONLOCAL_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME install_and_use
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_check/run.sh ${PROJECT_BINARY_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/install_check)
+                 ${CMAKE_CURRENT_BINARY_DIR}/install_check ${_install_check_python})
 
 # Every installed header compiles on its own (CGAL's header-check convention): one translation
 # unit per header, built with the tests, so a missing #include fails the build.

@@ -2,7 +2,7 @@
 # collected no test, which CTest counts as a failure like any non-zero exit code.
 set(_env "PYTHONPATH=${NONLOCAL_PYTHON_DIR}" "PYTHONDONTWRITEBYTECODE=1")
 set(_args -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
-if(TARGET nonlocal_smooth)
+if(NONLOCAL_BUILD_TOOLS)
   list(APPEND _env "NONLOCAL_SMOOTH_TOOL=$<TARGET_FILE:nonlocal_smooth>")
 else()
   list(APPEND _args --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_same_as_tool.py)

@@ -13,13 +13,13 @@ import pytest
 from cgal_nonlocal_smoothing import Cancelled, smooth
 from conftest import noisy_cube
 
-# Long enough (about a second) for several polls of the progress callable (every 0.05 s).
+# Long enough (one to two seconds) for many polls of the progress callable (every 0.05 s).
 SLOW = dict(k=30, iterations=2)
 
 
 @pytest.fixture(scope="module")
 def big():
-    return noisy_cube(6000, seed=2)
+    return noisy_cube(12000, seed=2)
 
 
 @pytest.fixture(scope="module")
