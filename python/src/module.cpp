@@ -196,7 +196,7 @@ py::object smooth(const py::object& points, const py::object& variant, const py:
 #endif
       return smooth_array<CGAL::Sequential_tag>(rows, r, callback);
     },
-    progress);
+    !sequential, progress);
   if(return_statistics)
     return py::make_tuple(rows, to_dict(stats));
   return std::move(rows);
