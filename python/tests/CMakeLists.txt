@@ -9,3 +9,10 @@ else()
 endif()
 add_test(NAME python_module COMMAND ${Python_EXECUTABLE} ${_args})
 set_tests_properties(python_module PROPERTIES ENVIRONMENT "${_env}")
+
+# The documented example, on the repository's noisy fandisk (matplotlib draws its slab).
+add_test(NAME python_example_smooth_ply
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/examples/smooth_ply.py
+                 ${PROJECT_SOURCE_DIR}/examples/data/noisy_fandisk_3k.ply
+                 ${CMAKE_CURRENT_BINARY_DIR}/smooth_ply_out.xyz ${CMAKE_CURRENT_BINARY_DIR}/smooth_ply_slab.png)
+set_tests_properties(python_example_smooth_ply PROPERTIES ENVIRONMENT "${_env}")
