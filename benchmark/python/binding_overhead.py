@@ -9,11 +9,13 @@ BUILD is a build tree configured with -DNONLOCAL_BUILD_PYTHON=ON in which the mo
 target nonlocal_cpp_call_time are built. A noisy cube of N points (fixed seed) is smoothed
 alternately by the C++ program (the plain call on a std::vector<Point_3>, Parallel_tag, timed
 inside the program) and by smooth() (timed around the Python call: argument checks, the copy of
-the array, the worker thread, the progress polling, the statistics). The outputs must be bitwise
-equal. Prints and writes the medians and their ratio.
+the array, the worker thread, the progress polling, the statistics). Wall-clock and CPU time (all
+threads of the process; less sensitive to other load on the machine) are both measured. The outputs
+must be bitwise equal. Prints and writes the medians and their ratios.
 """
 
 import argparse
+import os
 import pathlib
 import platform
 import statistics
@@ -48,37 +50,50 @@ def main():
 
     program = args.build / "benchmark" / "python" / "nonlocal_cpp_call_time"
     points = noisy_cube(args.points)
-    cpp_times, python_times = [], []
+    cpp_times, python_times, cpp_cpu, python_cpu = [], [], [], []
     with tempfile.TemporaryDirectory() as work:
         source, target = pathlib.Path(work) / "in.f64", pathlib.Path(work) / "out.f64"
         points.tofile(source)
         for repeat in range(args.repeats):
             done = subprocess.run([str(program), str(source), str(target), str(args.k), str(args.iterations)],
                                   check=True, capture_output=True, text=True)
-            cpp_times.append(float(done.stdout))
+            wall, cpu = done.stdout.split()
+            cpp_times.append(float(wall))
+            cpp_cpu.append(float(cpu))
             cpp_result = np.fromfile(target).reshape(-1, 3)
 
-            start = time.perf_counter()
+            start, cpu_start = time.perf_counter(), time.process_time()
             result = nls.smooth(points, k=args.k, iterations=args.iterations)
             python_times.append(time.perf_counter() - start)
+            python_cpu.append(time.process_time() - cpu_start)
             if not np.array_equal(result, cpp_result):
                 sys.exit("binding_overhead: the module's result differs from the C++ call's")
-            print(f"repeat {repeat + 1}: C++ {cpp_times[-1]:.3f} s, Python {python_times[-1]:.3f} s", flush=True)
+            print(f"repeat {repeat + 1}: C++ {cpp_times[-1]:.3f} s ({cpp_cpu[-1]:.3f} s CPU), "
+                  f"Python {python_times[-1]:.3f} s ({python_cpu[-1]:.3f} s CPU)", flush=True)
+
+    def runs(times):
+        return ", ".join(f"{t:.2f}" for t in times)
+
+    def overhead(python, cpp):
+        return f"{100 * (python / cpp - 1):+.2f}%"
 
     cpp, python = statistics.median(cpp_times), statistics.median(python_times)
+    cpp_c, python_c = statistics.median(cpp_cpu), statistics.median(python_cpu)
+    pairs = [p / c for p, c in zip(python_times, cpp_times)]
     lines = [
         f"# Python module overhead ({time.strftime('%Y-%m-%d')}, {platform.machine()}, "
-        f"{len(__import__('os').sched_getaffinity(0))} cores)",
+        f"{len(os.sched_getaffinity(0))} cores, load average {os.getloadavg()[0]:.1f} at the end)",
         "",
         f"{args.points} points (noisy cube), improved variant, K = {args.k}, {args.iterations} iteration(s), "
-        f"Parallel_tag, {args.repeats} alternated runs; outputs bitwise equal.",
+        f"Parallel_tag on all cores, {args.repeats} alternated runs; outputs bitwise equal.",
         "",
-        "| | median (s) | runs (s) |",
-        "|---|---|---|",
-        f"| C++ call (`std::vector<Point_3>`) | {cpp:.3f} | {', '.join(f'{t:.3f}' for t in cpp_times)} |",
-        f"| Python `smooth()` | {python:.3f} | {', '.join(f'{t:.3f}' for t in python_times)} |",
+        "| | wall median (s) | wall runs (s) | CPU median (s) | CPU runs (s) |",
+        "|---|---|---|---|---|",
+        f"| C++ call (`std::vector<Point_3>`) | {cpp:.2f} | {runs(cpp_times)} | {cpp_c:.2f} | {runs(cpp_cpu)} |",
+        f"| Python `smooth()` | {python:.2f} | {runs(python_times)} | {python_c:.2f} | {runs(python_cpu)} |",
         "",
-        f"Overhead of the module: {100 * (python / cpp - 1):+.2f}% (ratio of medians {python / cpp:.4f}).",
+        f"Overhead of the module: wall {overhead(python, cpp)} (ratio of medians; pairwise ratios "
+        f"{', '.join(f'{r:.3f}' for r in pairs)}), CPU {overhead(python_c, cpp_c)}.",
     ]
     text = "\n".join(lines) + "\n"
     print(text)

@@ -149,13 +149,20 @@ py::array checked_copy(const py::object& points)
   return py::module_::import("numpy").attr("array")(a, "dtype"_a = native, "order"_a = "C", "copy"_a = true);
 }
 
-template <typename ConcurrencyTag>
-Statistics smooth_array(py::array& rows, const Request& request, const std::function<bool(double)>& callback)
+// The rows of the result array, taken with the GIL: the work runs without it.
+struct Rows
 {
-  const std::size_t n = std::size_t(rows.shape(0));
-  if(rows.itemsize() == 8)
-    return smooth_rows<ConcurrencyTag>(static_cast<double*>(rows.mutable_data()), n, request, callback);
-  return smooth_rows<ConcurrencyTag>(static_cast<float*>(rows.mutable_data()), n, request, callback);
+  void* data;
+  std::size_t n;
+  bool is_double;
+};
+
+template <typename ConcurrencyTag>
+Statistics smooth_rows_of(const Rows& rows, const Request& request, const std::function<bool(double)>& callback)
+{
+  if(rows.is_double)
+    return smooth_rows<ConcurrencyTag>(static_cast<double*>(rows.data), rows.n, request, callback);
+  return smooth_rows<ConcurrencyTag>(static_cast<float*>(rows.data), rows.n, request, callback);
 }
 
 py::object smooth(const py::object& points, const py::object& variant, const py::object& k,
@@ -180,7 +187,8 @@ py::object smooth(const py::object& points, const py::object& variant, const py:
   if(!progress.is_none() && !PyCallable_Check(progress.ptr()))
     throw py::type_error("smooth: progress must be callable or None, got " + type_name(progress));
 
-  py::array rows = checked_copy(points);
+  py::array result = checked_copy(points);
+  const Rows rows{result.mutable_data(), std::size_t(result.shape(0)), result.itemsize() == 8};
   const bool sequential = (thread_count && *thread_count == 1) || !parallel_available();
 #ifdef CGAL_LINKED_WITH_TBB
   // Process-wide while it lives, as TBB's controls are.
@@ -192,14 +200,14 @@ py::object smooth(const py::object& points, const py::object& variant, const py:
     [&](const std::function<bool(double)>& callback) {
 #ifdef CGAL_LINKED_WITH_TBB
       if(!sequential)
-        return smooth_array<CGAL::Parallel_tag>(rows, r, callback);
+        return smooth_rows_of<CGAL::Parallel_tag>(rows, r, callback);
 #endif
-      return smooth_array<CGAL::Sequential_tag>(rows, r, callback);
+      return smooth_rows_of<CGAL::Sequential_tag>(rows, r, callback);
     },
     !sequential, progress);
   if(return_statistics)
-    return py::make_tuple(rows, to_dict(stats));
-  return std::move(rows);
+    return py::make_tuple(result, to_dict(stats));
+  return std::move(result);
 }
 
 const char* smooth_doc = R"doc(smooth(points, *, variant="default", k=None, iterations=None, radius=None, peer_window=None, theta=None, scheme=None, max_similar=None, descriptor_frame=None, threads=None, progress=None, return_statistics=False)
