@@ -371,12 +371,25 @@ static void variants_and_their_parameters()
   std::cout << "default call: sphere error " << before << " -> " << sphere_error(a) << ", iterations "
             << st.iterations_done << std::endl;
   NL_CHECK(sphere_error(a) < 0.75 * before);
-  NL_CHECK(st.variant == NL::Variant::IMPROVED && st.iterations_done == 2 && st.number_of_neighbors == 50);
-  NL_CHECK(st.peer_window_size == 250 && st.similarity_threshold == 0.);
+  // K follows the cloud's noise-to-spacing ratio (data_scale.h): the pilot measurement, the rule,
+  // and the paper's table as the ceiling.
+  std::vector<Eigen::Vector3d> normalized;
+  {
+    const NL::internal::Normalized_frame frame(pts.begin(), pts.end(), CGAL::Identity_property_map<Point>());
+    normalized = frame.points();
+  }
+  const NL::internal::Data_scale scale = NL::internal::estimate_data_scale<CGAL::Sequential_tag>(normalized);
+  const unsigned int k = (std::min)(NL::internal::Scale_rule().patch_size(scale.noise_to_spacing()),
+                                    NL::default_number_of_neighbors(pts.size()));
+  std::cout << "  noise / spacing " << scale.noise_to_spacing() << ", K " << st.number_of_neighbors << std::endl;
+  NL_CHECK(st.variant == NL::Variant::IMPROVED && st.iterations_done == 2 && st.number_of_neighbors == k);
+  NL_CHECK(st.peer_window_size == 5 * k && st.similarity_threshold == 0.);
 
+  // The same neighbourhood given explicitly gives the same result.
   std::vector<Point> b = pts;
   CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(b, NLP::combine(
-    NLP::variant(NL::Variant::IMPROVED), NLP::peer_window_size(250u), CGAL::parameters::number_of_iterations(2u)));
+    NLP::variant(NL::Variant::IMPROVED), NLP::number_of_neighbors(k), NLP::peer_window_size(5 * k),
+    CGAL::parameters::number_of_iterations(2u)));
   NL_CHECK(max_distance(a, b) == 0.);
   std::vector<Point> c = pts;
   const NL::Statistics sp = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(c, NLP::variant(NL::Variant::PAPER));

@@ -232,8 +232,21 @@ nonlocal_position_smooth_point_set(PointRange& points,
   std::vector<Eigen::Vector3d> positions = std::move(distinct.points);
   const std::size_t n = positions.size();
 
-  const unsigned int k = choose_parameter(get_parameter(np, NLnp::number_of_neighbors),
-                                          Nonlocal_smoothing::default_number_of_neighbors(n));
+  // The improved variant's default neighbourhood follows the cloud's noise-to-spacing ratio
+  // (`data_scale.h`); the paper's variant keeps the paper's table by point count. The smallest cloud
+  // accepted by default stays the one of the table (more than 50 distinct points).
+  const bool k_given = !parameters::is_default_parameter<NamedParameters, NLnp::number_of_neighbors_t>::value;
+  const unsigned int table_k = Nonlocal_smoothing::default_number_of_neighbors(n);
+  NL::Data_scale data_scale;
+  unsigned int default_k = table_k;
+  if(variant == Variant::IMPROVED && !k_given && n > table_k)
+  {
+    data_scale = NL::estimate_data_scale<ConcurrencyTag>(positions);
+    default_k = (std::min)((std::min)(NL::Scale_rule().patch_size(data_scale.noise_to_spacing()), table_k),
+                           (unsigned int)(n - 1));
+  }
+  const unsigned int k = choose_parameter(get_parameter(np, NLnp::number_of_neighbors), default_k);
+  const unsigned int minimum_k = k_given ? k : table_k;
   const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
                                                          typename Kernel::FT(0)));
   const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
@@ -256,8 +269,8 @@ nonlocal_position_smooth_point_set(PointRange& points,
 
   if(k < 3)
     throw std::invalid_argument(who + "number_of_neighbors must be at least 3");
-  if(n <= k)
-    throw std::invalid_argument(who + "need more than number_of_neighbors = " + std::to_string(k) +
+  if(n <= minimum_k)
+    throw std::invalid_argument(who + "need more than number_of_neighbors = " + std::to_string(minimum_k) +
                                 " distinct points, got " + std::to_string(n));
   if(n > std::size_t((std::numeric_limits<NL::Index>::max)()))
     throw std::invalid_argument(who + std::to_string(n) + " distinct points: more than the " +

@@ -31,32 +31,62 @@ struct Height_fit
   double fitted_height = 0.;  // a_i: the local quadric h(u,v) fitted to the whole patch, at (0,0)
   double rms_residual = 0.;   // sqrt(sum of squared residuals / (n - 6)): the patch's noise level
   double radius = 0.;         // largest tangential distance of a patch point from p_i
+  std::array<double, 6> coefficients{{0., 0., 0., 0., 0., 0.}}; // the quadric, in (u, v) scaled by inverse_scale
+  double inverse_scale = 1.;
 };
 
 // Least-squares quadric h = a + b u + c v + d u^2 + e uv + f v^2 over all points of the patch (the
 // central one included, like `jet_smooth_point_set()` with degree 2). `scale` only conditions the
 // normal equations. With fewer than 7 points the fit degenerates to the plane (a = 0).
-inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const Index* begin, const Index* end,
-                             Index centre, const Oriented_frame& f, double scale)
+//
+// With `sheet.sigma > 0` the fit keeps to the central point's own sheet (see `Sheet_weights`): a
+// wall thinner than the patch radius puts the points of its other side at about the wall's
+// thickness from the centre's surface, where a plain fit would average both sides into one
+// mid-surface and move both onto it.
+struct Sheet_weights
 {
+  // Gaussian weights exp(-r^2 / (2 tau^2)), tau = tau_in_sigmas x sigma, on the residuals r to the
+  // current fit (iteratively reweighted least squares, `rounds` times), starting from the plane
+  // fitted to the first `core` points of the patch (the centre's nearest neighbours, closer than
+  // the other side). sigma is the estimated noise; 0 gives the plain fit.
+  double sigma = 0.;
+  double tau_in_sigmas = 2.;
+  unsigned int core = 8;
+  unsigned int rounds = 2;
+};
+
+namespace height_fit_detail {
+
+inline Eigen::Matrix<double, 6, 1> quadric_row(double u, double v)
+{
+  Eigen::Matrix<double, 6, 1> row;
+  row << 1., u, v, u * u, u * v, v * v;
+  return row;
+}
+
+} // namespace height_fit_detail
+
+inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const Index* begin, const Index* end,
+                             Index centre, const Oriented_frame& f, double scale,
+                             const Sheet_weights& sheet = Sheet_weights())
+{
+  using height_fit_detail::quadric_row;
   Height_fit fit;
   const Eigen::Vector3d& p = points[centre];
   fit.centre_height = (p - f.mean).dot(f.normal);
   const std::size_t n = std::size_t(end - begin);
-  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
-  double hh = 0.;
   const double inv = scale > 0. ? 1. / scale : 1.;
-  for(const Index* it = begin; it != end; ++it)
+  // Patch coordinates (u, v, h) once.
+  static thread_local std::vector<Eigen::Vector3d> uvh;
+  uvh.resize(n);
+  double hh = 0.;
+  for(std::size_t k = 0; k < n; ++k)
   {
-    const Eigen::Vector3d d = points[*it] - p;
+    const Eigen::Vector3d d = points[begin[k]] - p;
     const double u = d.dot(f.tangent1) * inv, v = d.dot(f.tangent2) * inv;
-    const double h = (points[*it] - f.mean).dot(f.normal);
+    const double h = (points[begin[k]] - f.mean).dot(f.normal);
+    uvh[k] = Eigen::Vector3d(u, v, h);
     fit.radius = (std::max)(fit.radius, std::sqrt(u * u + v * v) * scale);
-    Eigen::Matrix<double, 6, 1> row;
-    row << 1., u, v, u * u, u * v, v * v;
-    ata.noalias() += row * row.transpose();
-    atb += h * row;
     hh += h * h;
   }
   if(n < 7)
@@ -64,21 +94,79 @@ inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const I
     fit.rms_residual = n > 3 ? std::sqrt(hh / double(n - 3)) : 0.;
     return fit;
   }
-  ata.diagonal().array() += 1e-14 * (ata.trace() + 1.);
-  const Eigen::Matrix<double, 6, 1> coef = ata.ldlt().solve(atb);
-  // Residuals summed explicitly: h.h - coef.(A^T h) would cancel catastrophically on exact data.
-  double ssr = 0.;
-  for(const Index* it = begin; it != end; ++it)
+  Eigen::Matrix<double, 6, 1> coef = Eigen::Matrix<double, 6, 1>::Zero();
+  const bool robust = sheet.sigma > 0.;
+  const double tau = sheet.tau_in_sigmas * sheet.sigma;
+  const std::size_t core = (std::min)(n, std::size_t((std::max)(sheet.core, 4u)));
+  if(robust)
   {
-    const Eigen::Vector3d d = points[*it] - p;
-    const double u = d.dot(f.tangent1) * inv, v = d.dot(f.tangent2) * inv;
-    const double h = (points[*it] - f.mean).dot(f.normal);
-    const double r = h - (coef[0] + coef[1] * u + coef[2] * v + coef[3] * u * u + coef[4] * u * v + coef[5] * v * v);
-    ssr += r * r;
+    // The core's plane h = a + b u + c v: where the reweighting starts.
+    Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+    for(std::size_t k = 0; k < core; ++k)
+    {
+      const Eigen::Vector3d row(1., uvh[k].x(), uvh[k].y());
+      ata.noalias() += row * row.transpose();
+      atb += uvh[k].z() * row;
+    }
+    ata.diagonal().array() += 1e-14 * (ata.trace() + 1.);
+    const Eigen::Vector3d plane = ata.ldlt().solve(atb);
+    coef[0] = plane[0]; coef[1] = plane[1]; coef[2] = plane[2];
+  }
+  const double inv_tau2 = robust ? 1. / (2. * tau * tau) : 0.;
+  const unsigned int rounds = robust ? (std::max)(sheet.rounds, 1u) : 1u;
+  double ssr = 0., sw = 0.;
+  for(unsigned int round = 0; round < rounds; ++round)
+  {
+    Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      const Eigen::Matrix<double, 6, 1> row = quadric_row(uvh[k].x(), uvh[k].y());
+      double w = 1.;
+      if(robust)
+      {
+        const double r = uvh[k].z() - coef.dot(row);
+        w = std::exp(-r * r * inv_tau2);
+      }
+      ata.noalias() += w * row * row.transpose();
+      atb += (w * uvh[k].z()) * row;
+    }
+    ata.diagonal().array() += 1e-14 * (ata.trace() + 1.);
+    coef = ata.ldlt().solve(atb);
+  }
+  // Residuals summed explicitly: h.h - coef.(A^T h) would cancel catastrophically on exact data.
+  for(std::size_t k = 0; k < n; ++k)
+  {
+    const Eigen::Matrix<double, 6, 1> row = quadric_row(uvh[k].x(), uvh[k].y());
+    const double r = uvh[k].z() - coef.dot(row);
+    const double w = robust ? std::exp(-r * r * inv_tau2) : 1.;
+    ssr += w * r * r;
+    sw += w;
   }
   fit.fitted_height = coef[0];
-  fit.rms_residual = std::sqrt(ssr / double(n - 6));
+  // Gaussian weights of width tau shrink the weighted variance of Gaussian noise sigma by
+  // tau^2 / (sigma^2 + tau^2); tau is a fixed multiple of sigma, so the factor is known.
+  const double correction = robust ? std::sqrt(1. + 1. / (sheet.tau_in_sigmas * sheet.tau_in_sigmas)) : 1.;
+  fit.rms_residual = sw > 6. ? correction * std::sqrt(ssr / (sw - 6.)) : std::sqrt(ssr / double(n - 6));
+  for(int c = 0; c < 6; ++c)
+    fit.coefficients[c] = coef[c];
+  fit.inverse_scale = inv;
   return fit;
+}
+
+// Height of the fitted quadric of `fit` (a patch of centre `centre`, frame `f`) under point q: the
+// residual of q against the centre's sheet is the height of q over f's plane minus this.
+inline double fitted_height_at(const Height_fit& fit, const Eigen::Vector3d& centre, const Oriented_frame& f,
+                               const Eigen::Vector3d& q)
+{
+  const Eigen::Vector3d d = q - centre;
+  const double u = d.dot(f.tangent1) * fit.inverse_scale, v = d.dot(f.tangent2) * fit.inverse_scale;
+  double s = 0.;
+  const double row[6] = {1., u, v, u * u, u * v, v * v};
+  for(int c = 0; c < 6; ++c)
+    s += fit.coefficients[c] * row[c];
+  return s;
 }
 
 // Ring layout of the descriptor: ring r holds the neighbours with rho / r0 in [edge_r, edge_{r+1})
@@ -161,7 +249,8 @@ inline double median_radius(const std::vector<Height_fit>& fits)
 
 template <typename ConcurrencyTag>
 std::vector<Height_fit> compute_height_fits(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
-                                            const std::vector<Oriented_frame>& frames)
+                                            const std::vector<Oriented_frame>& frames,
+                                            const Sheet_weights& sheet = Sheet_weights())
 {
   std::vector<Height_fit> fits(points.size());
   const std::vector<Index> ids = iota_indices(points.size());
@@ -177,7 +266,7 @@ std::vector<Height_fit> compute_height_fits(const std::vector<Eigen::Vector3d>& 
   const double scale = median_radius(fits);
   CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
   {
-    fits[i] = fit_height(points, patches.begin(i), patches.end(i), i, frames[i], scale);
+    fits[i] = fit_height(points, patches.begin(i), patches.end(i), i, frames[i], scale, sheet);
     return true;
   });
   return fits;

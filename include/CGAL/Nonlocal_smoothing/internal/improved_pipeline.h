@@ -7,6 +7,7 @@
 #include <CGAL/license/Point_set_processing_3.h>
 
 #include <CGAL/Nonlocal_smoothing/statistics.h>
+#include <CGAL/Nonlocal_smoothing/internal/data_scale.h>
 #include <CGAL/Nonlocal_smoothing/internal/height_ring_descriptor.h>
 #include <CGAL/Nonlocal_smoothing/internal/indices.h>
 #include <CGAL/Nonlocal_smoothing/internal/iteration_statistics.h>
@@ -15,6 +16,7 @@
 #include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
 #include <CGAL/Nonlocal_smoothing/internal/progress.h>
+#include <CGAL/Nonlocal_smoothing/internal/sheet_frames.h>
 #include <CGAL/Nonlocal_smoothing/internal/stopwatch.h>
 
 #include <CGAL/for_each.h>
@@ -36,6 +38,14 @@ struct Improved_settings
   unsigned int window = 0;        // peer window: peers are the window's points outside the own patch
   unsigned int iterations = 2;
   Normal_height_parameters update; // the update's weights (bandwidth, shrinkage, damping)
+  // Fits that keep to the centre's own sheet (`Sheet_weights`, sigma set per iteration from the
+  // core fits); tau_in_sigmas = 0 switches them off (the plain quadric of every patch point).
+  Sheet_weights sheet;
+  unsigned int noise_core = pilot_neighbors; // points of the core fits that measure the noise
+  double max_move_in_sigmas = 0.; // a cap on a point's move per iteration, in estimated noise; 0: none
+  bool sheet_peers = true;         // peers weighted by their height over the centre's fitted sheet
+  unsigned int tilts = 1;          // frames turned to the sheet fit's tangent plane and fitted again
+  double refit_below = 0.9;        // refit at the sheet fits' noise when it is below this fraction of the core's
 };
 
 // One iteration of the improved filter (MST-oriented frames, height-ring descriptors, normal-height
@@ -60,13 +70,41 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Imp
   const unsigned int window_size = (unsigned int)(std::min<std::size_t>(n, settings.window));
   const Patches window = compute_patches<ConcurrencyTag>(positions, window_size, 0.);
   // Without a radius the patches are the window's nearest points: one KD-tree query per point.
-  const Patches patches = (radius == 0. && k <= window_size) ? leading_patches(window, k)
-                                                             : compute_patches<ConcurrencyTag>(positions, k, radius);
+  Patches patches = (radius == 0. && k <= window_size) ? leading_patches(window, k)
+                                                       : compute_patches<ConcurrencyTag>(positions, k, radius);
+  // The sheet weights start from the patch's nearest points: rows by increasing distance (a radius
+  // query reports them in no particular order; the k-nearest rows already are).
+  if(radius != 0.)
+    sort_patches_by_distance<ConcurrencyTag>(positions, patches);
   times.neighbors = watch.lap();
 
   std::vector<Oriented_frame> frames = compute_pca_frames<ConcurrencyTag>(positions, patches);
   mst_orient_frames(positions, patches, frames);
-  const std::vector<Height_fit> fits = compute_height_fits<ConcurrencyTag>(positions, patches, frames);
+  // The noise, measured first on the core of each patch (its nearest points, which stay on the
+  // centre's side of a thin wall), sets the width of the sheet weights of the full fits.
+  Sheet_weights sheet = settings.sheet;
+  if(sheet.tau_in_sigmas > 0.)
+  {
+    const unsigned int core_k = (std::min)(settings.noise_core, (unsigned int)(patches.stride));
+    const Patches core = leading_patches(window.stride >= core_k ? window : patches, core_k);
+    sheet.sigma = estimate_normal_noise_small_patches(compute_height_fits<ConcurrencyTag>(positions, core, frames), core_k);
+  }
+  std::vector<Height_fit> fits;
+  if(sheet.tau_in_sigmas > 0.)
+  {
+    fits = compute_sheet_fits<ConcurrencyTag>(positions, patches, frames, sheet, settings.tilts);
+    // Where even the cores reach across walls (walls about two spacings thick) the core noise is
+    // too high and so is the width of the sheet weights; the sheet fits' own residuals then
+    // measure less noise. Fit once more at that level.
+    const double refined = estimate_normal_noise(fits);
+    if(refined < settings.refit_below * sheet.sigma)
+    {
+      sheet.sigma = refined;
+      fits = compute_sheet_fits<ConcurrencyTag>(positions, patches, frames, sheet, settings.tilts);
+    }
+  }
+  else
+    fits = compute_height_fits<ConcurrencyTag>(positions, patches, frames);
   bool go = true;
   for(std::size_t i = 0; i < n && go; ++i)
     go = advance();
@@ -88,6 +126,8 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Imp
 
   Normal_height_parameters param = settings.update;
   param.residual_spread = residual_spread(fits);
+  param.sheet_tau = settings.sheet_peers ? sheet.tau_in_sigmas * sheet.sigma : 0.;
+  param.max_move = settings.max_move_in_sigmas * sigma;
   double sum = 0.;
   for(const Height_fit& f : fits)
     sum += f.centre_height - f.fitted_height;

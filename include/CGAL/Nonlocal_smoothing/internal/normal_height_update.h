@@ -41,6 +41,11 @@ struct Normal_height_parameters
   double damping = 1.;          // fraction of the move applied
   Normal_height_peers peers = Normal_height_peers::SIMILAR;
   double global_mean_residual = 0.; // for Normal_height_peers::ALL
+  // Peers off the centre's sheet (the other side of a thin wall) are weighted down by
+  // exp(-r^2 / (2 sheet_tau^2)), r the peer's height over the centre's fitted quadric; 0: off.
+  double sheet_tau = 0.;
+  // The move along the normal is clamped to [-max_move, max_move]; 0: no cap.
+  double max_move = 0.;
 };
 
 struct Normal_height_result
@@ -95,13 +100,20 @@ normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
     scratch.assign(patch_begin, patch_end);
     std::sort(scratch.begin(), scratch.end());
     const double inv = 1. / (2. * param.bandwidth * 2. * double(Height_ring_layout::dimension));
+    const double inv_sheet = param.sheet_tau > 0. ? 1. / (2. * param.sheet_tau * param.sheet_tau) : 0.;
     for(const Index* it = window_begin; it != window_end; ++it)
     {
       if(std::binary_search(scratch.begin(), scratch.end(), *it))
         continue;
-      const double w = param.peers == Normal_height_peers::SIMILAR
-                         ? std::exp(-squared_distance(descriptors[i], descriptors[*it]) * inv)
-                         : 1.;
+      double w = param.peers == Normal_height_peers::SIMILAR
+                   ? std::exp(-squared_distance(descriptors[i], descriptors[*it]) * inv)
+                   : 1.;
+      if(param.sheet_tau > 0.)
+      {
+        const Eigen::Vector3d& q = points[*it];
+        const double r = (q - frames[i].mean).dot(frames[i].normal) - fitted_height_at(fi, points[i], frames[i], q);
+        w *= std::exp(-r * r * inv_sheet);
+      }
       sw += w; sw2 += w * w;
       swr += w * (fits[*it].centre_height - fits[*it].fitted_height);
     }
@@ -117,7 +129,10 @@ normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
     result.effective_peers = sw * sw / sw2;
   }
   const double target = fi.fitted_height + correction;
-  result.position = points[i] + param.damping * (target - fi.centre_height) * frames[i].normal;
+  double move = param.damping * (target - fi.centre_height);
+  if(param.max_move > 0.)
+    move = (std::max)(-param.max_move, (std::min)(param.max_move, move));
+  result.position = points[i] + move * frames[i].normal;
   return result;
 }
 

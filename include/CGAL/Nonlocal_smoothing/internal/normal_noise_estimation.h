@@ -37,6 +37,19 @@ inline double estimate_normal_noise(const std::vector<Height_fit>& fits)
   return median_of(r);
 }
 
+// The same median on small patches of `k` points, made unbiased: the dof-corrected residual of a
+// quadric fit to Gaussian noise is sigma sqrt(chi^2_d / d), d = k - 6, whose median falls short of
+// sigma by the factor sqrt(median(chi^2_d) / d) ~ (1 - 2 / (9 d))^(3/2) (Wilson-Hilferty): 0.92
+// for d = 4, 0.99 for d = 44. Small patches are what stay on one side of a thin wall.
+inline double estimate_normal_noise_small_patches(const std::vector<Height_fit>& fits, unsigned int k)
+{
+  const double d = double(k) - 6.;
+  const double median = estimate_normal_noise(fits);
+  if(!(d >= 1.))
+    return median;
+  return median * std::pow(1. - 2. / (9. * d), -1.5);
+}
+
 // Robust spread of the centre residuals c_i - a_i (1.4826 x median absolute value, the Gaussian
 // standard deviation for pure noise): the noise of one residual in the non-local mean.
 inline double residual_spread(const std::vector<Height_fit>& fits)

@@ -113,6 +113,26 @@ inline Patches leading_patches(const Patches& wider, unsigned int k)
   return patches;
 }
 
+// Sorts every row of `patches` but its first entry (the central point) by increasing distance to the
+// central point, ties by index, so that a row's leading entries are its nearest points.
+template <typename ConcurrencyTag>
+void sort_patches_by_distance(const std::vector<Eigen::Vector3d>& points, Patches& patches)
+{
+  const std::vector<Index> ids = iota_indices(points.size());
+  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
+  {
+    Index* row = patches.indices.data() + std::size_t(i) * patches.stride;
+    const Eigen::Vector3d& c = points[i];
+    if(patches.sizes[i] > 1)
+      std::sort(row + 1, row + patches.sizes[i], [&](Index a, Index b)
+      {
+        const double da = (points[a] - c).squaredNorm(), db = (points[b] - c).squaredNorm();
+        return da < db || (da == db && a < b);
+      });
+    return true;
+  });
+}
+
 // Mean and centred coordinates (one column per point, the central point first) of patch `i`.
 inline Eigen::Vector3d centred_patch(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
                                      std::size_t i, Eigen::Matrix<double, 3, Eigen::Dynamic>& centred)

@@ -20,28 +20,37 @@ namespace support {
 
 // Runs the filter with the options' values, the library's defaults standing in for those not given.
 // Named parameters are compile-time and the library rejects a parameter of the other variant, so
-// each variant has its own call with exactly its parameters, all of them passed: two instantiations
-// instead of one per subset of options. The default K is the library's (from the number of distinct
-// points), since the default peer window depends on it. Throws std::invalid_argument (the library's) on bad input.
+// each variant has its own calls with exactly its parameters. The improved variant chooses its
+// neighbourhood from the data when K is not given (and its peer window from K), so K and the
+// window are passed only when given: four instantiations. The paper's variant gets its table K.
+// Throws std::invalid_argument (the library's) on bad input.
 template <typename ConcurrencyTag, typename PointRange, typename PointMap>
 Statistics smooth_with_options(PointRange& points, PointMap point_map, const Smoothing_options& o,
                                const std::function<bool(double)>& callback = std::function<bool(double)>())
 {
   namespace NLP = parameters;
   const Variant variant = o.chosen_variant();
-  const unsigned int k =
-    o.neighbors ? *o.neighbors : default_number_of_neighbors(number_of_distinct_points(points, point_map));
   const auto common =
     NLP::combine(CGAL::parameters::point_map(point_map)
                    .number_of_iterations(o.iterations.value_or(default_number_of_iterations(variant)))
                    .neighbor_radius(o.radius.value_or(0.))
                    .callback(callback),
-                 NLP::variant(variant), NLP::number_of_neighbors(k));
+                 NLP::variant(variant));
   if(variant == Variant::IMPROVED)
-    return CGAL::nonlocal_position_smooth_point_set<ConcurrencyTag>(
-      points, NLP::combine(common, NLP::peer_window_size(o.peer_window.value_or(default_peer_window_size(k)))));
+  {
+    const auto run = [&](const auto& np) { return CGAL::nonlocal_position_smooth_point_set<ConcurrencyTag>(points, np); };
+    if(o.neighbors && o.peer_window)
+      return run(NLP::combine(common, NLP::number_of_neighbors(*o.neighbors), NLP::peer_window_size(*o.peer_window)));
+    if(o.neighbors)
+      return run(NLP::combine(common, NLP::number_of_neighbors(*o.neighbors)));
+    if(o.peer_window)
+      return run(NLP::combine(common, NLP::peer_window_size(*o.peer_window)));
+    return run(common);
+  }
+  const unsigned int k =
+    o.neighbors ? *o.neighbors : default_number_of_neighbors(number_of_distinct_points(points, point_map));
   return CGAL::nonlocal_position_smooth_point_set<ConcurrencyTag>(
-    points, NLP::combine(common,
+    points, NLP::combine(common, NLP::number_of_neighbors(k),
                          NLP::similarity_threshold(o.threshold.value_or(default_similarity_threshold)),
                          NLP::iteration_scheme(o.scheme.value_or(Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES)),
                          NLP::maximum_similar_patches(o.max_similar.value_or(std::size_t(0))),

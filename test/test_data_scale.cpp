@@ -1,0 +1,83 @@
+// The data-driven scale of the improved variant (data_scale.h): on a noisy planar grid of known
+// spacing and noise the pilot measures both up to noise half the spacing, and an increasing ratio
+// beyond; the
+// ratio does not change under translation, scaling and rotation of the cloud; the rule for K is
+// monotone in the ratio and clamped.
+#include <CGAL/Nonlocal_smoothing/internal/data_scale.h>
+
+#include "test_support.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <vector>
+
+namespace NL = CGAL::Nonlocal_smoothing::internal;
+
+// A jittered grid of spacing h in the plane z = 0, Gaussian noise sigma along z.
+static std::vector<Eigen::Vector3d> noisy_grid(int side, double h, double sigma, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  std::vector<Eigen::Vector3d> p;
+  for(int i = 0; i < side; ++i)
+    for(int j = 0; j < side; ++j)
+      p.push_back(Eigen::Vector3d(h * (i + jitter(rng)), h * (j + jitter(rng)), sigma * g(rng)));
+  return p;
+}
+
+int main()
+{
+  double last_ratio = 0.;
+  for(double ratio : {0.2, 0.5, 1.0, 1.5})
+  {
+    const double h = 0.01;
+    const std::vector<Eigen::Vector3d> p = noisy_grid(100, h, ratio * h, 11);
+    const NL::Data_scale s = NL::estimate_data_scale<CGAL::Sequential_tag>(p);
+    std::cout << "noise / spacing " << ratio << ": sigma " << s.sigma << " (" << ratio * h << "), spacing "
+              << s.spacing << " (" << h << "), ratio " << s.noise_to_spacing() << std::endl;
+    // Up to noise half the spacing both are measured (spacing within 10%, noise within 5%). From
+    // noise about the spacing on, the 3D nearest neighbours are chosen partly by their height (the
+    // points closest to the centre in the noise direction), so the pilot reads too little noise and
+    // too large a spacing: measured ratios 0.70 at 1 and 0.77 at 1.5. The reading stays
+    // increasing, and the rule for K is calibrated on it (doc/design_notes.md).
+    if(ratio < 0.6)
+    {
+      NL_CHECK_CLOSE(s.spacing, h, 0.1);
+      NL_CHECK_CLOSE(s.sigma, ratio * h, 0.05);
+    }
+    else
+      NL_CHECK(s.noise_to_spacing() > 0.6 && s.noise_to_spacing() < ratio);
+    NL_CHECK(s.noise_to_spacing() > last_ratio); // still increasing with the true ratio
+    last_ratio = s.noise_to_spacing();
+
+    // Translated, scaled and rotated: the same ratio, to rounding.
+    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1., 2., 3.).normalized()).toRotationMatrix();
+    std::vector<Eigen::Vector3d> q = p;
+    for(Eigen::Vector3d& x : q) x = 37. * (rotation * x) + Eigen::Vector3d(5., -3., 2.);
+    const NL::Data_scale t = NL::estimate_data_scale<CGAL::Sequential_tag>(q);
+    NL_CHECK_CLOSE(t.noise_to_spacing(), s.noise_to_spacing(), 1e-6);
+  }
+
+  // The rule: K = k_slope rho^2, clamped, non-decreasing.
+  const NL::Scale_rule rule;
+  NL_CHECK(rule.patch_size(0.) == rule.k_min);
+  NL_CHECK(rule.patch_size(100.) == rule.k_max);
+  NL_CHECK(rule.patch_size(std::nan("")) == rule.k_min);
+  unsigned int last = 0;
+  for(double rho = 0.; rho < 3.; rho += 0.01)
+  {
+    const unsigned int k = rule.patch_size(rho);
+    NL_CHECK(k >= last && k >= rule.k_min && k <= rule.k_max);
+    last = k;
+  }
+  const double rho = 1.;
+  NL_CHECK(rule.patch_size(rho) == (unsigned int)(std::lround((std::min)(double(rule.k_max),
+                                                    (std::max)(double(rule.k_min), rule.k_slope * rho * rho)))));
+  // Too few points for a pilot: no measurement (the caller keeps its table).
+  const NL::Data_scale none = NL::estimate_data_scale<CGAL::Sequential_tag>(noisy_grid(2, 1., 0.1, 1));
+  NL_CHECK(none.sigma == 0. && none.noise_to_spacing() == 0.);
+  return nonlocal_test_result();
+}
