@@ -73,7 +73,16 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
      height-ring descriptor, and each point moves along its normal to its fitted height, corrected by
      the descriptor-weighted mean fit residual of the peer patches found among its
      `peer_window_size` nearest points. The noise level is estimated from the data, so that no
-     threshold needs to be chosen.
+     threshold needs to be chosen. The fits keep to the point's own sheet: points whose residual
+     to the fit is large against the noise (the other side of a wall thinner than the patch) get
+     Gaussian weights near zero, starting from the point's 8 nearest neighbours, and peers are
+     weighted by their height over that sheet, so that thin walls and plates stay two surfaces.
+     By default the patch size follows the data: a pilot fit on the 8 nearest points measures the
+     noise \f$\sigma\f$ along the normal and the point spacing \f$s\f$, and
+     \f$K = 100\,(\sigma/s)^2\f$, i.e. a patch radius of about \f$5.6\sigma\f$, clamped to
+     \f$[12, K_{\mathrm{table}}]\f$ with \f$K_{\mathrm{table}}\f$ the paper's table below; both
+     lengths are measured in the normalised frame, so \f$K\f$ does not change under translation,
+     scaling or rotation.
    - `Variant::PAPER`: the filter of Wang, Jiang, Lu and Wang, *Rethinking Point Cloud Filtering: A
      Non-Local Position Based Approach*. A patch's descriptor is the vector of singular values of the
      low-rank part of its robust PCA; the patches whose descriptors lie closer than \f$\theta\f$ are
@@ -113,9 +122,13 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
        \cgalParamDescription{both variants: the patch size \f$K\f$ (the point itself included);
                              `CGAL::Nonlocal_smoothing::parameters::number_of_neighbors()`}
        \cgalParamType{unsigned int}
-       \cgalParamDefault{`CGAL::Nonlocal_smoothing::default_number_of_neighbors()` of the number of distinct
-                         points: 50 below 20k points, 80 below 40k, 100 below 80k, 120 above (the paper's guidance)}
-       \cgalParamExtra{\f$K \geq 3\f$ and the range must hold more than \f$K\f$ distinct points.}
+       \cgalParamDefault{improved variant: from the data, \f$K = 100\,(\sigma/s)^2\f$ with \f$\sigma\f$ the
+                         measured noise and \f$s\f$ the measured spacing, clamped to \f$[12, K_{\mathrm{table}}]\f$
+                         (`Statistics::number_of_neighbors` reports the value used); paper's variant:
+                         \f$K_{\mathrm{table}}\f$ = `CGAL::Nonlocal_smoothing::default_number_of_neighbors()` of the number
+                         of distinct points: 50 below 20k points, 80 below 40k, 100 below 80k, 120 above (the paper's guidance)}
+       \cgalParamExtra{\f$K \geq 3\f$ and the range must hold more than \f$K\f$ distinct points (by default more than
+                       \f$K_{\mathrm{table}}\f$, in both variants).}
      \cgalParamNEnd
      \cgalParamNBegin{neighbor_radius}
        \cgalParamDescription{both variants: the spherical neighborhood radius, in the units of the input}
@@ -135,7 +148,8 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
                              are found (its own \f$K\f$ points excluded);
                              `CGAL::Nonlocal_smoothing::parameters::peer_window_size()`}
        \cgalParamType{unsigned int}
-       \cgalParamDefault{`CGAL::Nonlocal_smoothing::default_peer_window_size()`: \f$5K\f$}
+       \cgalParamDefault{`CGAL::Nonlocal_smoothing::default_peer_window_size()`: \f$5K\f$, of the \f$K\f$ in use
+                         (given or chosen from the data)}
        \cgalParamExtra{At least \f$K\f$; memory and time grow linearly with it.}
      \cgalParamNEnd
      \cgalParamNBegin{similarity_threshold}

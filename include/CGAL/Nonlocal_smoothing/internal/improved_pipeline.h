@@ -42,7 +42,6 @@ struct Improved_settings
   // core fits); tau_in_sigmas = 0 switches them off (the plain quadric of every patch point).
   Sheet_weights sheet;
   unsigned int noise_core = pilot_neighbors; // points of the core fits that measure the noise
-  double max_move_in_sigmas = 0.; // a cap on a point's move per iteration, in estimated noise; 0: none
   bool sheet_peers = true;         // peers weighted by their height over the centre's fitted sheet
   unsigned int tilts = 1;          // frames turned to the sheet fit's tangent plane and fitted again
   double refit_below = 0.9;        // refit at the sheet fits' noise when it is below this fraction of the core's
@@ -127,7 +126,6 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Imp
   Normal_height_parameters param = settings.update;
   param.residual_spread = residual_spread(fits);
   param.sheet_tau = settings.sheet_peers ? sheet.tau_in_sigmas * sheet.sigma : 0.;
-  param.max_move = settings.max_move_in_sigmas * sigma;
   double sum = 0.;
   for(const Height_fit& f : fits)
     sum += f.centre_height - f.fitted_height;

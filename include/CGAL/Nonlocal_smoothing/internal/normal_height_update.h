@@ -44,8 +44,6 @@ struct Normal_height_parameters
   // Peers off the centre's sheet (the other side of a thin wall) are weighted down by
   // exp(-r^2 / (2 sheet_tau^2)), r the peer's height over the centre's fitted quadric; 0: off.
   double sheet_tau = 0.;
-  // The move along the normal is clamped to [-max_move, max_move]; 0: no cap.
-  double max_move = 0.;
 };
 
 struct Normal_height_result
@@ -129,10 +127,7 @@ normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
     result.effective_peers = sw * sw / sw2;
   }
   const double target = fi.fitted_height + correction;
-  double move = param.damping * (target - fi.centre_height);
-  if(param.max_move > 0.)
-    move = (std::max)(-param.max_move, (std::min)(param.max_move, move));
-  result.position = points[i] + move * frames[i].normal;
+  result.position = points[i] + param.damping * (target - fi.centre_height) * frames[i].normal;
   return result;
 }
 
