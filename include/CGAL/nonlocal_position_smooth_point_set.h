@@ -73,7 +73,16 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
      height-ring descriptor, and each point moves along its normal to its fitted height, corrected by
      the descriptor-weighted mean fit residual of the peer patches found among its
      `peer_window_size` nearest points. The noise level is estimated from the data, so that no
-     threshold needs to be chosen.
+     threshold needs to be chosen. The fits keep to the point's own sheet: points whose residual
+     to the fit is large against the noise (the other side of a wall thinner than the patch) get
+     Gaussian weights near zero, starting from the point's 8 nearest neighbours, and peers are
+     weighted by their height over that sheet, so that thin walls and plates stay two surfaces.
+     By default the patch size follows the data: a pilot fit on the 8 nearest points measures the
+     noise \f$\sigma\f$ along the normal and the point spacing \f$s\f$, and
+     \f$K = 100\,(\sigma/s)^2\f$, i.e. a patch radius of about \f$5.6\sigma\f$, clamped to
+     \f$[12, K_{\mathrm{table}}]\f$ with \f$K_{\mathrm{table}}\f$ the paper's table below; both
+     lengths are measured in the normalised frame, so \f$K\f$ does not change under translation,
+     scaling or rotation.
    - `Variant::PAPER`: the filter of Wang, Jiang, Lu and Wang, *Rethinking Point Cloud Filtering: A
      Non-Local Position Based Approach*. A patch's descriptor is the vector of singular values of the
      low-rank part of its robust PCA; the patches whose descriptors lie closer than \f$\theta\f$ are
@@ -113,9 +122,13 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
        \cgalParamDescription{both variants: the patch size \f$K\f$ (the point itself included);
                              `CGAL::Nonlocal_smoothing::parameters::number_of_neighbors()`}
        \cgalParamType{unsigned int}
-       \cgalParamDefault{`CGAL::Nonlocal_smoothing::default_number_of_neighbors()` of the number of distinct
-                         points: 50 below 20k points, 80 below 40k, 100 below 80k, 120 above (the paper's guidance)}
-       \cgalParamExtra{\f$K \geq 3\f$ and the range must hold more than \f$K\f$ distinct points.}
+       \cgalParamDefault{improved variant: from the data, \f$K = 100\,(\sigma/s)^2\f$ with \f$\sigma\f$ the
+                         measured noise and \f$s\f$ the measured spacing, clamped to \f$[12, K_{\mathrm{table}}]\f$
+                         (`Statistics::number_of_neighbors` reports the value used); paper's variant:
+                         \f$K_{\mathrm{table}}\f$ = `CGAL::Nonlocal_smoothing::default_number_of_neighbors()` of the number
+                         of distinct points: 50 below 20k points, 80 below 40k, 100 below 80k, 120 above (the paper's guidance)}
+       \cgalParamExtra{\f$K \geq 3\f$ and the range must hold more than \f$K\f$ distinct points (by default more than
+                       \f$K_{\mathrm{table}}\f$, in both variants).}
      \cgalParamNEnd
      \cgalParamNBegin{neighbor_radius}
        \cgalParamDescription{both variants: the spherical neighborhood radius, in the units of the input}
@@ -135,7 +148,8 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
                              are found (its own \f$K\f$ points excluded);
                              `CGAL::Nonlocal_smoothing::parameters::peer_window_size()`}
        \cgalParamType{unsigned int}
-       \cgalParamDefault{`CGAL::Nonlocal_smoothing::default_peer_window_size()`: \f$5K\f$}
+       \cgalParamDefault{`CGAL::Nonlocal_smoothing::default_peer_window_size()`: \f$5K\f$, of the \f$K\f$ in use
+                         (given or chosen from the data)}
        \cgalParamExtra{At least \f$K\f$; memory and time grow linearly with it.}
      \cgalParamNEnd
      \cgalParamNBegin{similarity_threshold}
@@ -232,8 +246,21 @@ nonlocal_position_smooth_point_set(PointRange& points,
   std::vector<Eigen::Vector3d> positions = std::move(distinct.points);
   const std::size_t n = positions.size();
 
-  const unsigned int k = choose_parameter(get_parameter(np, NLnp::number_of_neighbors),
-                                          Nonlocal_smoothing::default_number_of_neighbors(n));
+  // The improved variant's default neighbourhood follows the cloud's noise-to-spacing ratio
+  // (`data_scale.h`); the paper's variant keeps the paper's table by point count. The smallest cloud
+  // accepted by default stays the one of the table (more than 50 distinct points).
+  const bool k_given = !parameters::is_default_parameter<NamedParameters, NLnp::number_of_neighbors_t>::value;
+  const unsigned int table_k = Nonlocal_smoothing::default_number_of_neighbors(n);
+  NL::Data_scale data_scale;
+  unsigned int default_k = table_k;
+  if(variant == Variant::IMPROVED && !k_given && n > table_k)
+  {
+    data_scale = NL::estimate_data_scale<ConcurrencyTag>(positions);
+    default_k = (std::min)((std::min)(NL::Scale_rule().patch_size(data_scale.noise_to_spacing()), table_k),
+                           (unsigned int)(n - 1));
+  }
+  const unsigned int k = choose_parameter(get_parameter(np, NLnp::number_of_neighbors), default_k);
+  const unsigned int minimum_k = k_given ? k : table_k;
   const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
                                                          typename Kernel::FT(0)));
   const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
@@ -256,8 +283,8 @@ nonlocal_position_smooth_point_set(PointRange& points,
 
   if(k < 3)
     throw std::invalid_argument(who + "number_of_neighbors must be at least 3");
-  if(n <= k)
-    throw std::invalid_argument(who + "need more than number_of_neighbors = " + std::to_string(k) +
+  if(n <= minimum_k)
+    throw std::invalid_argument(who + "need more than number_of_neighbors = " + std::to_string(minimum_k) +
                                 " distinct points, got " + std::to_string(n));
   if(n > std::size_t((std::numeric_limits<NL::Index>::max)()))
     throw std::invalid_argument(who + std::to_string(n) + " distinct points: more than the " +
