@@ -12,6 +12,10 @@ inside the program) and by smooth() (timed around the Python call: argument chec
 the array, the worker thread, the progress polling, the statistics). Wall-clock and CPU time (all
 threads of the process; less sensitive to other load on the machine) are both measured. The outputs
 must be bitwise equal. Prints and writes the medians and their ratios.
+
+It also measures the module's fixed cost on the same points: smooth() with a parameter that the
+library rejects before its first pass (theta for the improved variant), which still checks the
+arguments, copies the array and starts and joins the worker thread. With --repeats 0, only that.
 """
 
 import argparse
@@ -50,6 +54,20 @@ def main():
 
     program = args.build / "benchmark" / "python" / "nonlocal_cpp_call_time"
     points = noisy_cube(args.points)
+    fixed = []
+    for _ in range(7):
+        start = time.perf_counter()
+        try:
+            nls.smooth(points, theta=0.01)
+        except ValueError:
+            pass
+        fixed.append(time.perf_counter() - start)
+    fixed_line = (f"Fixed cost of the module on these points (argument checks, the copy of the array, the worker "
+                  f"thread; a call rejected by the library before its first pass), median of 7: "
+                  f"{1000 * statistics.median(fixed):.2f} ms.")
+    print(fixed_line)
+    if args.repeats == 0:
+        return
     cpp_times, python_times, cpp_cpu, python_cpu = [], [], [], []
     with tempfile.TemporaryDirectory() as work:
         source, target = pathlib.Path(work) / "in.f64", pathlib.Path(work) / "out.f64"
@@ -94,6 +112,8 @@ def main():
         "",
         f"Overhead of the module: wall {overhead(python, cpp)} (ratio of medians; pairwise ratios "
         f"{', '.join(f'{r:.3f}' for r in pairs)}), CPU {overhead(python_c, cpp_c)}.",
+        "",
+        fixed_line,
     ]
     text = "\n".join(lines) + "\n"
     print(text)
