@@ -34,20 +34,29 @@ namespace {
 
 std::string type_name(const py::handle& h) { return py::str(py::type::handle_of(h).attr("__name__")); }
 
-// An integer argument (int, numpy integer; not bool) in [0, max], or None.
-template <typename T>
-std::optional<T> optional_integer(const py::object& value, const char* name, const char* cpp_name)
+// A Python integer (int, numpy integer; not bool), or None.
+std::optional<py::int_> optional_index(const py::object& value, const char* name)
 {
   if(value.is_none())
     return std::nullopt;
   if(py::isinstance<py::bool_>(value) || !PyIndex_Check(value.ptr()))
     throw py::type_error(std::string("smooth: ") + name + " must be an integer or None, got " + type_name(value));
-  const py::int_ i(py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr())));
-  const long long v = PyLong_AsLongLong(i.ptr());
-  const bool overflow = v == -1 && PyErr_Occurred();
+  return py::int_(py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr())));
+}
+
+// An integer argument in [0, max of T], or None.
+template <typename T>
+std::optional<T> optional_integer(const py::object& value, const char* name, const char* cpp_name)
+{
+  const std::optional<py::int_> i = optional_index(value, name);
+  if(!i)
+    return std::nullopt;
+  const bool negative = PyObject_RichCompareBool(i->ptr(), py::int_(0).ptr(), Py_LT) == 1;
+  const unsigned long long v = negative ? 0 : PyLong_AsUnsignedLongLong(i->ptr());
+  const bool overflow = v == (unsigned long long)(-1) && PyErr_Occurred();
   if(overflow)
     PyErr_Clear();
-  if(overflow || v < 0 || static_cast<unsigned long long>(v) > (std::numeric_limits<T>::max)())
+  if(negative || overflow || v > (std::numeric_limits<T>::max)())
     throw py::value_error(std::string("smooth: ") + name + " = " + std::string(py::str(value)) +
                           " is out of the range of the C++ parameter " + cpp_name + ", [0, " +
                           std::to_string((std::numeric_limits<T>::max)()) + "]");
@@ -99,11 +108,15 @@ std::optional<Descriptor_frame> parse_descriptor_frame(const py::object& value)
 
 std::optional<int> parse_scheme(const py::object& value)
 {
-  const std::optional<long long> v = optional_integer<long long>(value, "scheme", "iteration_scheme");
-  if(!v)
+  const std::optional<py::int_> i = optional_index(value, "scheme");
+  if(!i)
     return std::nullopt;
   // Any other number goes to the library, which names it an unknown iteration_scheme.
-  return *v <= (std::numeric_limits<int>::max)() ? int(*v) : 0;
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(i->ptr(), &overflow);
+  if(overflow != 0 || v < (std::numeric_limits<int>::min)() || v > (std::numeric_limits<int>::max)())
+    return 0;
+  return int(v);
 }
 
 const char* variant_name(Variant v) { return v == Variant::PAPER ? "paper" : "improved"; }

@@ -64,6 +64,8 @@ def test_all_points_identical():
     (dict(variant="paper", scheme=0), "unknown iteration_scheme"),
     (dict(variant="paper", scheme=3), "unknown iteration_scheme"),
     (dict(variant="paper", scheme=2**40), "unknown iteration_scheme"),
+    (dict(variant="paper", scheme=-1), "unknown iteration_scheme"),
+    (dict(variant="paper", scheme=-2**70), "unknown iteration_scheme"),
 ])
 def test_bad_parameter_values_have_the_library_message(kwargs, message):
     raises_exactly(ValueError, LIB + message, noisy_cube(200), **kwargs)
@@ -102,6 +104,8 @@ def test_the_other_variant_is_checked_before_the_input():
                           "[0, 4294967295]"),
     (dict(variant="paper", max_similar=-1), "smooth: max_similar = -1 is out of the range of the C++ parameter "
                                             "maximum_similar_patches, [0, 18446744073709551615]"),
+    (dict(variant="paper", max_similar=2**64), "smooth: max_similar = 18446744073709551616 is out of the range of "
+                                               "the C++ parameter maximum_similar_patches, [0, 18446744073709551615]"),
     (dict(threads=0), "smooth: threads must be at least 1 (or None: all cores)"),
 ])
 def test_values_that_the_cpp_types_cannot_hold(kwargs, message):
@@ -123,6 +127,14 @@ def test_unknown_and_positional_parameters():
         smooth(noisy_cube(200), neighbors=10)
     with pytest.raises(TypeError):
         smooth(noisy_cube(200), "paper")
+
+
+def test_a_cap_above_the_number_of_points_changes_nothing():
+    # A cap above the number of points is no cap in effect: the result of the default 0 (up to the
+    # order of the sums, which a cap may change).
+    points = noisy_cube(200)
+    assert np.allclose(smooth(points, variant="paper", k=10, max_similar=100000),
+                       smooth(points, variant="paper", k=10), rtol=0, atol=1e-12)
 
 
 def test_numpy_integers_and_floats_are_accepted():
