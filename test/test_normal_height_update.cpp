@@ -1,6 +1,7 @@
 // The normal-height update against a brute-force evaluation of its formula, and its invariants:
 // points on an exact quadric do not move, flipping a normal does not change the result, the own
-// patch is excluded from the peers, and the shrinkage drops insignificant corrections.
+// patch is excluded from the peers, the shrinkage drops insignificant corrections, and the sheet
+// weights discount peers off the point's fitted sheet.
 #include <CGAL/Nonlocal_smoothing/internal/normal_height_update.h>
 
 #include "test_support.h"
@@ -48,6 +49,36 @@ int main()
                                                         patch.data() + 2, frames, fits, desc, par, scratch);
   NL_CHECK((r.position - expected).norm() < 1e-14);
   NL_CHECK_NEAR(r.effective_peers, sw * sw / sw2, 1e-12);
+
+  // Sheet weights on the peers: peer j lies at height 0.3 j over point 0's plane; point 0's fitted
+  // quadric is the constant 0.6 (coefficients in the frame's tangent coordinates), so peer j's
+  // height over the fitted sheet is 0.3 j - 0.6 and its weight gets exp(-(0.3 j - 0.6)^2 / (2 tau^2)).
+  // Peer 2 lies on the sheet (factor 1), peers 3 and 4 off it.
+  {
+    std::vector<NL::Height_fit> h = fits;
+    h[0].coefficients[0] = 0.6;
+    NL::Normal_height_parameters q = par;
+    q.sheet_tau = 0.2;
+    double tw = 0., tw2 = 0., twr = 0.;
+    for(int j = 2; j < 5; ++j)
+    {
+      const double off = 0.3 * double(j) - 0.6;
+      const double w = std::exp(-double(j * j) / (2. * 0.5 * 2. * D)) * std::exp(-off * off / (2. * 0.04));
+      tw += w; tw2 += w * w; twr += w * (c[j] - a[j]);
+    }
+    const double tm = twr / tw, tvar = 0.01 * tw2 / (tw * tw);
+    const double ttarget = a[0] + tm * tm * tm / (tm * tm + 2. * tvar);
+    const NL::Normal_height_result s = NL::normal_height_update(0, p, window.data(), window.data() + 5,
+                                                                patch.data(), patch.data() + 2, frames, h, desc, q, scratch);
+    NL_CHECK((s.position - (p[0] + (ttarget - c[0]) * frames[0].normal)).norm() < 1e-14);
+    NL_CHECK_NEAR(s.effective_peers, tw * tw / tw2, 1e-12);
+    NL_CHECK(s.effective_peers < r.effective_peers); // the peers off the sheet count less
+    // sheet_tau = 0 is the plain update, to the bit.
+    q.sheet_tau = 0.;
+    const NL::Normal_height_result u = NL::normal_height_update(0, p, window.data(), window.data() + 5,
+                                                                patch.data(), patch.data() + 2, frames, h, desc, q, scratch);
+    NL_CHECK(u.position == r.position);
+  }
 
   // Flipping every frame flips every height: the new position is the same.
   {
