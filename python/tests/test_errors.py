@@ -56,7 +56,7 @@ def test_all_points_identical():
     (dict(radius=np.nan), "neighbor_radius must be non-negative and finite"),
     (dict(radius=np.inf), "neighbor_radius must be non-negative and finite"),
     (dict(k=10, peer_window=9), "peer_window_size must be at least number_of_neighbors"),
-    (dict(peer_window=49), "peer_window_size must be at least number_of_neighbors"),
+    (dict(peer_window=11), "peer_window_size must be at least number_of_neighbors"),  # default K >= 12
     (dict(variant="paper", theta=0.0), "similarity_threshold must be positive and finite"),
     (dict(variant="paper", theta=-1), "similarity_threshold must be positive and finite"),
     (dict(variant="paper", theta=np.inf), "similarity_threshold must be positive and finite"),

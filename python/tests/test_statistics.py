@@ -15,7 +15,9 @@ def test_the_default_call_reports_the_library_defaults():
     assert np.array_equal(out, smooth(points))
     assert stats["variant"] == "improved"
     assert stats["number_of_points"] == stats["number_of_distinct_points"] == 1200
-    assert stats["number_of_neighbors"] == 50 and stats["peer_window_size"] == 250
+    # The improved variant's K follows the measured noise-to-spacing ratio, within [12, the table's 50].
+    assert 12 <= stats["number_of_neighbors"] <= 50
+    assert stats["peer_window_size"] == 5 * stats["number_of_neighbors"]
     assert stats["similarity_threshold"] == 0
     assert stats["iterations_done"] == 2 and len(stats["iterations"]) == 2
     assert stats["interrupted"] is False
@@ -45,8 +47,9 @@ def test_the_paper_variant_and_duplicates():
 
 def test_default_parameters_given_explicitly_change_nothing():
     points = noisy_cube(400)
-    assert np.array_equal(smooth(points, variant="default"), smooth(points, variant="improved", k=50, iterations=2,
-                                                                    radius=0.0, peer_window=250))
+    default, stats = smooth(points, variant="default", return_statistics=True)
+    k = stats["number_of_neighbors"]
+    assert np.array_equal(default, smooth(points, variant="improved", k=k, iterations=2, radius=0.0, peer_window=5 * k))
     assert np.array_equal(smooth(points, variant="paper"),
                           smooth(points, variant="paper", k=50, iterations=1, theta=0.01, scheme=1, max_similar=0,
                                  descriptor_frame="principal_axes"))
