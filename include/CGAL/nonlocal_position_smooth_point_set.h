@@ -246,21 +246,12 @@ nonlocal_position_smooth_point_set(PointRange& points,
   std::vector<Eigen::Vector3d> positions = std::move(distinct.points);
   const std::size_t n = positions.size();
 
-  // The improved variant's default neighbourhood follows the cloud's noise-to-spacing ratio
-  // (`data_scale.h`); the paper's variant keeps the paper's table by point count. The smallest cloud
-  // accepted by default stays the one of the table (more than 50 distinct points).
+  // A default K is measured on the cloud (improved variant) or read from the paper's table; a cloud
+  // must have more points than that table's K either way.
   const bool k_given = !parameters::is_default_parameter<NamedParameters, NLnp::number_of_neighbors_t>::value;
-  const unsigned int table_k = Nonlocal_smoothing::default_number_of_neighbors(n);
-  NL::Data_scale data_scale;
-  unsigned int default_k = table_k;
-  if(variant == Variant::IMPROVED && !k_given && n > table_k)
-  {
-    data_scale = NL::estimate_data_scale<ConcurrencyTag>(positions);
-    default_k = (std::min)((std::min)(NL::Scale_rule().patch_size(data_scale.noise_to_spacing()), table_k),
-                           (unsigned int)(n - 1));
-  }
-  const unsigned int k = choose_parameter(get_parameter(np, NLnp::number_of_neighbors), default_k);
-  const unsigned int minimum_k = k_given ? k : table_k;
+  const unsigned int k = k_given ? choose_parameter(get_parameter(np, NLnp::number_of_neighbors), 0u)
+                                 : NL::default_patch_size<ConcurrencyTag>(variant, positions);
+  const unsigned int minimum_k = k_given ? k : Nonlocal_smoothing::default_number_of_neighbors(n);
   const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
                                                          typename Kernel::FT(0)));
   const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
@@ -281,25 +272,8 @@ nonlocal_position_smooth_point_set(PointRange& points,
   improved.window = choose_parameter(get_parameter(np, NLnp::peer_window_size),
                                      Nonlocal_smoothing::default_peer_window_size(k));
 
-  if(k < 3)
-    throw std::invalid_argument(who + "number_of_neighbors must be at least 3");
-  if(n <= minimum_k)
-    throw std::invalid_argument(who + "need more than number_of_neighbors = " + std::to_string(minimum_k) +
-                                " distinct points, got " + std::to_string(n));
-  if(n > std::size_t((std::numeric_limits<NL::Index>::max)()))
-    throw std::invalid_argument(who + std::to_string(n) + " distinct points: more than the " +
-                                std::to_string(8 * sizeof(NL::Index)) + "-bit point indices can address");
-  if(iterations == 0)
-    throw std::invalid_argument(who + "number_of_iterations must be at least 1");
-  if(!(radius >= 0.) || !std::isfinite(radius))
-    throw std::invalid_argument(who + "neighbor_radius must be non-negative and finite");
-  if(!(paper.theta > 0.) || !std::isfinite(paper.theta))
-    throw std::invalid_argument(who + "similarity_threshold must be positive and finite");
-  if(paper.scheme != Nonlocal_smoothing::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES &&
-     paper.scheme != Nonlocal_smoothing::Iteration_scheme::REUSE_FIRST_SEARCH)
-    throw std::invalid_argument(who + "unknown iteration_scheme");
-  if(improved.window < k)
-    throw std::invalid_argument(who + "peer_window_size must be at least number_of_neighbors");
+  NL::check_parameter_values(k, minimum_k, n, std::size_t((std::numeric_limits<NL::Index>::max)()), iterations,
+                             radius, paper.theta, paper.scheme, improved.window);
 
   Nonlocal_smoothing::Statistics stats;
   stats.variant = variant;

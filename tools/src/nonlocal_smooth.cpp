@@ -215,11 +215,8 @@ int run(const std::vector<std::string>& args)
     throw Runtime_error("INPUT " + in_quotes(o.input) + " has " + std::to_string(points.size()) +
                         (points.size() == 1 ? " point" : " points") + ", too few for K = " + std::to_string(k) + " (at least " + std::to_string(k + 1) +
                         " needed; lower --neighbors)");
-  // With K given, the options' check has compared it already; the default K is known only now.
-  if(o.smoothing.peer_window && *o.smoothing.peer_window < k)
-    throw T::Usage_error(o.smoothing.written.at("peer-window") + ": the window (" +
-                         std::to_string(*o.smoothing.peer_window) + ") must hold at least the K = " +
-                         std::to_string(k) + " points of a patch (the default K for this input)");
+  // With K given, the options' check has compared --peer-window with it; a default K is measured
+  // by the library, which rejects a window smaller than it.
 
   // Smoothing.
   // Test hook: behave as if Ctrl-C was pressed as soon as the algorithm reports progress.

@@ -366,9 +366,8 @@ variants)
   expect_failure 2 "--peer-window applies to the improved variant only, not to the paper's$" \
     "${PAPER[@]}" --peer-window 30 in.xyz x.xyz
   expect_failure 2 "--peer-window: the window (9) must hold at least the K = 10 points" "${SMALL[@]}" --peer-window 9 in.xyz x.xyz
-  # Without -k the default K (50 for 300 points) is known once the input is read.
-  expect_failure 2 "--peer-window: the window (20) must hold at least the K = 50 points of a patch (the default K" \
-    --peer-window 20 in.xyz x.xyz
+  # A default K is at least 12: a smaller window is the library's error.
+  expect_failure 1 "peer_window_size must be at least number_of_neighbors" --peer-window 11 in.xyz x.xyz
   [ ! -e x.xyz ] || fail "output written after a usage error"
   ;;
 threads)

@@ -6,6 +6,7 @@
 
 #include <CGAL/license/Point_set_processing_3.h>
 
+#include <CGAL/Nonlocal_smoothing/parameters.h>
 #include <CGAL/Nonlocal_smoothing/internal/height_ring_descriptor.h>
 #include <CGAL/Nonlocal_smoothing/internal/normal_noise_estimation.h>
 #include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
@@ -80,6 +81,23 @@ struct Scale_rule
     return k >= double(k_max) ? k_max : (unsigned int)(std::lround(k));
   }
 };
+
+// The default patch size K on `positions` (distinct, normalised): for the improved variant the
+// rule above on the measured noise-to-spacing ratio, never above the paper's table (so that the
+// smallest cloud accepted by default stays the table's) nor above n - 1; for the paper's variant the
+// paper's table by point count.
+template <typename ConcurrencyTag>
+unsigned int default_patch_size(CGAL::Nonlocal_smoothing::Variant variant,
+                                const std::vector<Eigen::Vector3d>& positions)
+{
+  const std::size_t n = positions.size();
+  const unsigned int table_k = CGAL::Nonlocal_smoothing::default_number_of_neighbors(n);
+  if(variant != CGAL::Nonlocal_smoothing::Variant::IMPROVED || n <= table_k)
+    return table_k;
+  const Data_scale scale = estimate_data_scale<ConcurrencyTag>(positions);
+  return (std::min)((std::min)(Scale_rule().patch_size(scale.noise_to_spacing()), table_k),
+                    (unsigned int)(n - 1));
+}
 
 } // namespace internal
 } // namespace Nonlocal_smoothing

@@ -10,10 +10,12 @@
 #include <CGAL/Point_set_processing_3/internal/Callback_wrapper.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <thread>
 #include <type_traits>
 #include <utility>
 
@@ -92,7 +94,15 @@ private:
     {
       try
       {
-        return callback(advancement);
+        if(!callback(advancement))
+          return false;
+        // CGAL's progress thread of `Parallel_tag` calls back every 10 microseconds: with as many
+        // workers as cores it takes a good part of a core from them (runs 10-40% longer at 100k
+        // points on 2 cores). A pause of a few milliseconds per call leaves the workers their
+        // cores and still stops a run well within a stage.
+        if constexpr(!std::is_same<ConcurrencyTag, Sequential_tag>::value)
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        return true;
       }
       catch(...)
       {

@@ -9,6 +9,8 @@
 #include <CGAL/Nonlocal_smoothing/parameters.h>
 #include <CGAL/Named_function_parameters.h>
 
+#include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -46,6 +48,35 @@ void reject_parameters_of_other_variant(CGAL::Nonlocal_smoothing::Variant varian
                                                               "the improved variant (Variant::IMPROVED)");
   else
     throw std::invalid_argument("nonlocal_position_smooth_point_set: unknown variant");
+}
+
+// The checks of the values read from the named parameters, before any work; `minimum_k` is the
+// patch size the cloud must exceed (the given K, or the paper's table for a default K), `n` the
+// number of distinct points.
+inline void check_parameter_values(unsigned int k, unsigned int minimum_k, std::size_t n, std::size_t largest_n,
+                                   unsigned int iterations, double radius, double theta,
+                                   CGAL::Nonlocal_smoothing::Iteration_scheme scheme, unsigned int window)
+{
+  using CGAL::Nonlocal_smoothing::Iteration_scheme;
+  const std::string who = "nonlocal_position_smooth_point_set: ";
+  if(k < 3)
+    throw std::invalid_argument(who + "number_of_neighbors must be at least 3");
+  if(n <= minimum_k)
+    throw std::invalid_argument(who + "need more than number_of_neighbors = " + std::to_string(minimum_k) +
+                                " distinct points, got " + std::to_string(n));
+  if(n > largest_n)
+    throw std::invalid_argument(who + std::to_string(n) + " distinct points: more than the point indices can address (" +
+                                std::to_string(largest_n) + ")");
+  if(iterations == 0)
+    throw std::invalid_argument(who + "number_of_iterations must be at least 1");
+  if(!(radius >= 0.) || !std::isfinite(radius))
+    throw std::invalid_argument(who + "neighbor_radius must be non-negative and finite");
+  if(!(theta > 0.) || !std::isfinite(theta))
+    throw std::invalid_argument(who + "similarity_threshold must be positive and finite");
+  if(scheme != Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES && scheme != Iteration_scheme::REUSE_FIRST_SEARCH)
+    throw std::invalid_argument(who + "unknown iteration_scheme");
+  if(window < k)
+    throw std::invalid_argument(who + "peer_window_size must be at least number_of_neighbors");
 }
 
 } // namespace internal
