@@ -159,8 +159,48 @@ void read_xyz(const std::string& path, const char* format, std::istream& in, Poi
 // Faces are not point data and vertex colours are not read: CGAL 5.5's scan_color() indexes past
 // the values of an ASCII line holding fewer colour values than the header implies. Both are
 // reported as dropped. Counts the file cannot hold are refused before anything is reserved.
+// CGAL 5.5's OFF header reader doubles the edge count in an int (a signed overflow, undefined
+// behaviour, for counts beyond 2^30 in magnitude). The count is not point data: one that large is
+// refused before the header reaches CGAL.
+void check_off_edge_count(const std::string& path, std::istream& in)
+{
+  const std::streamoff start = in.tellg();
+  std::vector<std::string> tokens;   // keyword, [dimension], vertices, faces, edges
+  std::string line;
+  bool binary = false;
+  while(tokens.size() < 5 && !binary && std::getline(in, line))
+  {
+    std::istringstream iss(line.substr(0, line.find('#')));
+    for(std::string t; tokens.size() < 5 && iss >> t;)
+      tokens.push_back(t);
+    binary = tokens.size() >= 2 && tokens[1] == "BINARY";
+  }
+  const bool skeleton = !tokens.empty() && tokens[0].size() >= 4 &&
+                        tokens[0].compare(tokens[0].size() - 4, 4, "SKEL") == 0;
+  const std::size_t dimension = !tokens.empty() && tokens[0].find('n') != std::string::npos ? 1 : 0;
+  long long edges = 0;
+  if(binary && !skeleton)
+  {
+    // Big-endian 32-bit counts right after the header line: [dimension] vertices faces edges.
+    unsigned char bytes[16];
+    if(in.read(reinterpret_cast<char*>(bytes), std::streamsize(4 * (3 + dimension))))
+    {
+      const unsigned char* e = bytes + 4 * (2 + dimension);
+      edges = std::int32_t((std::uint32_t(e[0]) << 24) | (std::uint32_t(e[1]) << 16) |
+                           (std::uint32_t(e[2]) << 8) | std::uint32_t(e[3]));
+    }
+  }
+  else if(!binary && !skeleton && tokens.size() > 3 + dimension)
+    edges = std::strtoll(tokens[3 + dimension].c_str(), nullptr, 10);
+  in.clear();
+  in.seekg(start);
+  if(edges > (1LL << 30) || edges < -(1LL << 30))
+    malformed(path, "OFF", "edge count " + std::to_string(edges) + " out of range");
+}
+
 void read_off(const std::string& path, std::istream& in, std::uint64_t file_size, Point_set& points, Read_info& info)
 {
+  check_off_edge_count(path, in);
   CGAL::File_scanner_OFF scanner(in, false);
   if(!in)
     malformed(path, "OFF", "no [ST][C][N][4][n]OFF header with vertex, face and edge counts");

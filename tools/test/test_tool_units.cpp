@@ -354,6 +354,12 @@ void test_off()
   NL_CHECK(contains(read_error(path("counts.off")), "malformed OFF"));
   write_text(path("word.off"), "OFF\n2 0 0\n0 0 0\n0 nan 0\n");
   NL_CHECK(contains(read_error(path("word.off")), "vertex 1 is missing or not a number"));
+  // Edge counts CGAL's header reader would overflow on, in text and binary files.
+  write_text(path("edges.off"), "COFF 1 0 -2147483648\n0 0 0 1 2 3\n");
+  NL_CHECK(contains(read_error(path("edges.off")), "edge count -2147483648 out of range"));
+  write_text(path("edges_binary.off"), "OFF BINARY\n" + big_endian(1u) + big_endian(0u) + big_endian(0x7fffffffu) +
+                                       big_endian(1.f) + big_endian(2.f) + big_endian(3.f));
+  NL_CHECK(contains(read_error(path("edges_binary.off")), "edge count 2147483647 out of range"));
   write_text(path("w0.off"), "4OFF\n1 0 0\n1 2 3 0\n");
   NL_CHECK(contains(read_error(path("w0.off")), "point 0 has a non-finite coordinate"));
 }
