@@ -85,15 +85,14 @@ int main()
     const std::vector<NL::Index> row = all_rows(p.size());
     NL::Oriented_frame f;
     f.mean = Eigen::Vector3d::Zero(); // heights measured from z = 0
-    NL::Height_ring_descriptor counts;
+    NL::Ring_counts counts;
     const NL::Height_ring_layout layout;
     const NL::Height_ring_descriptor d = NL::height_ring_descriptor(p, row.data(), row.data() + row.size(), 0, f, 1., layout, counts);
     // rho = 0.5 falls in ring 1 ([0.35, 0.6)); ring 1 components are 3, 4, 5
     NL_CHECK_NEAR(d[3], 0.5, 1e-14);
     NL_CHECK_NEAR(d[4], 0., 1e-14);
     NL_CHECK_NEAR(d[5], 1., 1e-14);
-    NL_CHECK_NEAR(counts[3], 4., 0.);
-    NL_CHECK_NEAR(counts[4], 2., 0.);
+    NL_CHECK(counts[0] == 0 && counts[1] == 4 && counts[2] == 0 && counts[3] == 0);
     for(std::size_t k : {0u, 1u, 2u, 6u, 7u, 8u, 9u, 10u, 11u})
       NL_CHECK_NEAR(d[k], 0., 0.);
   }
@@ -103,7 +102,7 @@ int main()
     const std::vector<Eigen::Vector3d> p = paraboloid(0.7, 0.);
     const std::vector<NL::Index> row = all_rows(p.size());
     const NL::Height_ring_layout layout;
-    NL::Height_ring_descriptor c1, c2, c3;
+    NL::Ring_counts c1, c2, c3;
     const NL::Height_ring_descriptor d1 = NL::height_ring_descriptor(p, row.data(), row.data() + row.size(), 0, z_frame(p, 0.), 1., layout, c1);
     const NL::Height_ring_descriptor d2 = NL::height_ring_descriptor(p, row.data(), row.data() + row.size(), 0, z_frame(p, 1.234), 1., layout, c2);
     for(std::size_t k = 0; k < d1.size(); ++k)

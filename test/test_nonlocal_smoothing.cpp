@@ -251,6 +251,36 @@ static void callback_and_interruption(const NP& base)
     NL_CHECK(max_distance(b, pts) == 0.);
   }
 
+  // A stop requested anywhere (inside every stage of both iterations): the callback is not called
+  // again after its false, the values it saw never decrease, and every point stays where it was.
+  for(double stop_at : {0.01, 0.07, 0.13, 0.22, 0.31, 0.38, 0.47, 0.55, 0.66, 0.74, 0.83, 0.91, 0.99})
+    for(int parallel = 0; parallel < 2; ++parallel)
+    {
+      std::vector<Point> b = pts;
+      std::vector<double> values;
+      std::size_t after_false = 0;
+      bool refused = false;
+      const std::function<bool(double)> stop = [&](double x)
+      {
+        if(refused)
+          ++after_false;
+        values.push_back(x);
+        refused = refused || x >= stop_at;
+        return !refused;
+      };
+      const auto np = NLP::combine(base, CGAL::parameters::callback(stop).number_of_iterations(2u));
+      const NL::Statistics st = parallel
+        ? CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(b, np)
+        : CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(b, np);
+      NL_CHECK(after_false == 0 && std::is_sorted(values.begin(), values.end()));
+      // The progress thread of Parallel_tag calls back every few milliseconds: a late stop may
+      // only be seen as the run reports 1 at its end, too late to stop it.
+      if(!parallel || stop_at < 0.5)
+        NL_CHECK(st.interrupted && refused && values.back() < 1.);
+      if(st.interrupted)
+        NL_CHECK(max_distance(b, pts) == 0.);
+    }
+
   // A callback that throws: the exception reaches the caller (on either tag) and the points stay.
   for(int parallel = 0; parallel < 2; ++parallel)
   {

@@ -66,18 +66,23 @@ int main()
     NL_CHECK_NEAR(NL::estimate_normal_noise(fits), 2., 0.);
   }
 
-  // normalisation: component k scaled by sqrt(median count k) / sigma
+  // normalisation: component k scaled by sqrt(median count behind k) / sigma, the ring's count for
+  // a ring mean and half of it for a harmonic
   {
-    std::vector<NL::Height_ring_descriptor> d(3), c(3);
+    std::vector<NL::Height_ring_descriptor> d(3);
+    std::vector<NL::Ring_counts> c(3);
     for(std::size_t i = 0; i < 3; ++i)
+    {
       for(std::size_t k = 0; k < d[i].size(); ++k)
-      {
         d[i][k] = double(i + 1);
-        c[i][k] = k == 0 ? double(4 * (i + 1)) : 9.; // median count: 8 for k = 0, 9 otherwise
-      }
+      for(std::size_t r = 0; r < NL::Height_ring_layout::rings; ++r)
+        c[i][r] = r == 0 ? std::uint32_t(4 * (i + 1)) : 18u; // median count: 8 for ring 0, 18 otherwise
+    }
     NL::normalize_descriptors(d, c, 0.5);
-    NL_CHECK_NEAR(d[1][0], 2. * std::sqrt(8.) / 0.5, 1e-12);
-    NL_CHECK_NEAR(d[2][3], 3. * 3. / 0.5, 1e-12);
+    NL_CHECK_NEAR(d[1][0], 2. * std::sqrt(8.) / 0.5, 1e-12);  // ring 0's mean
+    NL_CHECK_NEAR(d[1][1], 2. * std::sqrt(4.) / 0.5, 1e-12);  // ring 0's first harmonic: 8 / 2 points
+    NL_CHECK_NEAR(d[2][3], 3. * std::sqrt(18.) / 0.5, 1e-12); // ring 1's mean
+    NL_CHECK_NEAR(d[2][5], 3. * 3. / 0.5, 1e-12);             // ring 1's second harmonic: 9 points
   }
   return nonlocal_test_result();
 }

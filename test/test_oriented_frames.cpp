@@ -5,6 +5,7 @@
 
 #include "test_support.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -72,6 +73,44 @@ int main()
       NL_CHECK_NEAR(frames[i].normal.cross(frames[i].tangent1).dot(frames[i].tangent2), 1., 1e-9);
     }
     NL_CHECK(outwards == p.size());
+
+    // The compressed Riemannian graph against the plain construction: one sorted, repeat-free
+    // vector per point holding the first graph_k other patch members and the points naming it.
+    for(unsigned int graph_k : {1u, 4u, 10u, 11u})
+    {
+      std::vector<std::vector<NL::Index> > plain(p.size());
+      for(std::size_t i = 0; i < p.size(); ++i)
+      {
+        unsigned int taken = 0;
+        for(const NL::Index* it = patches.begin(i); it != patches.end(i) && taken < graph_k; ++it)
+          if(*it != NL::Index(i))
+          {
+            plain[i].push_back(*it);
+            plain[*it].push_back(NL::Index(i));
+            ++taken;
+          }
+      }
+      for(std::vector<NL::Index>& a : plain)
+      {
+        std::sort(a.begin(), a.end());
+        a.erase(std::unique(a.begin(), a.end()), a.end());
+      }
+      for(int parallel = 0; parallel < 2; ++parallel)
+      {
+        const NL::Riemannian_graph g = parallel ? NL::riemannian_graph<CGAL::Parallel_if_available_tag>(patches, graph_k)
+                                                : NL::riemannian_graph<CGAL::Sequential_tag>(patches, graph_k);
+        bool same = g.offsets.size() == p.size() + 1 && g.offsets.back() == g.neighbors.size();
+        for(std::size_t i = 0; same && i < p.size(); ++i)
+          same = std::vector<NL::Index>(g.begin(i), g.end(i)) == plain[i];
+        NL_CHECK(same);
+      }
+    }
+
+    // A stop during the orientation: it ends at the unit that returned false.
+    std::size_t units = 0;
+    auto stop_at_100 = [&units]() { return ++units <= 100; };
+    NL::mst_orient_frames(p, patches, frames, 10, stop_at_100);
+    NL_CHECK(units == 101);
   }
   return nonlocal_test_result();
 }

@@ -282,8 +282,9 @@ nonlocal_position_smooth_point_set(PointRange& points,
   stats.number_of_neighbors = k;
   stats.bounding_box_diagonal = frame.diagonal();
 
-  // Three units of progress per point and iteration, in both variants.
-  NL::Progress<ConcurrencyTag> progress(callback, std::size_t(iterations) * 3 * n);
+  // Units of progress per point and iteration: one per point of each stage.
+  const std::size_t units = variant == Variant::PAPER ? NL::paper_progress_units : NL::improved_progress_units(improved);
+  NL::Progress<ConcurrencyTag> progress(callback, std::size_t(iterations) * units * n);
   bool done = false;
   if(variant == Variant::PAPER)
   {

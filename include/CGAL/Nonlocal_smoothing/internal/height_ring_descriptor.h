@@ -6,6 +6,7 @@
 
 #include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/point_loop.h>
 
 #include <CGAL/for_each.h>
 
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 /// \cond SKIP_IN_MANUAL
@@ -186,14 +188,17 @@ struct Height_ring_layout
 
 typedef std::array<double, Height_ring_layout::dimension> Height_ring_descriptor;
 
-// Descriptor of patch `centre`, and in `counts` the number of points behind each component (half
-// the ring count for a harmonic, whose two coefficients share the ring's points) for the noise
-// normalisation of `normal_noise_estimation.h`.
+// The number of points in each ring of a descriptor: what the noise normalisation of
+// `normal_noise_estimation.h` needs to know about each component (a harmonic's two coefficients
+// share the ring's points, so half the count is behind each).
+typedef std::array<std::uint32_t, Height_ring_layout::rings> Ring_counts;
+
+// Descriptor of patch `centre`, and in `counts` the number of points of each ring.
 inline Height_ring_descriptor height_ring_descriptor(const std::vector<Eigen::Vector3d>& points,
                                                      const Index* begin, const Index* end, Index centre,
                                                      const Oriented_frame& f, double r0,
                                                      const Height_ring_layout& layout,
-                                                     Height_ring_descriptor& counts)
+                                                     Ring_counts& counts)
 {
   constexpr std::size_t R = Height_ring_layout::rings, H = Height_ring_layout::harmonics;
   std::array<double, R> sum_h{}, cnt{};
@@ -224,11 +229,10 @@ inline Height_ring_descriptor height_ring_descriptor(const std::vector<Eigen::Ve
   for(std::size_t r = 0; r < R; ++r)
   {
     const double c = (std::max)(cnt[r], 1.);
-    counts[k] = cnt[r];
+    counts[r] = std::uint32_t(cnt[r]);
     d[k++] = sum_h[r] / c;
     for(std::size_t q = 0; q < H; ++q)
     {
-      counts[k] = 0.5 * cnt[r];
       d[k++] = 2. * std::sqrt(re[r][q] * re[r][q] + im[r][q] * im[r][q]) / c;
     }
   }
@@ -247,46 +251,74 @@ inline double median_radius(const std::vector<Height_fit>& fits)
   return r[r.size() / 2];
 }
 
+// The height fit of every patch (`fit_height()`), written into `fits` (sized to the points), one
+// unit of progress per point; false if `advance` stopped it. Rows are read up to `row_limit`
+// points (the patch's nearest points when its rows are sorted by distance).
+template <typename ConcurrencyTag, typename Advance>
+bool compute_height_fits(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+                         const std::vector<Oriented_frame>& frames, const Sheet_weights& sheet,
+                         Advance& advance, std::vector<Height_fit>& fits,
+                         std::size_t row_limit = std::size_t(-1))
+{
+  const std::size_t n = points.size();
+  fits.resize(n);
+  auto row_end = [&](std::size_t i) { return patches.begin(i) + (std::min)(std::size_t(patches.sizes[i]), row_limit); };
+  // The conditioning scale first (the median patch radius): it only changes rounding. Counted
+  // with the fits, as one unit of progress per point.
+  No_progress always;
+  for_each_point<ConcurrencyTag>(n, patches.visit_order, always, [&](Index i)
+  {
+    double r = 0.;
+    for(const Index* it = patches.begin(i); it != row_end(i); ++it)
+      r = (std::max)(r, (points[*it] - points[i]).norm());
+    fits[i].radius = r;
+  });
+  const double scale = median_radius(fits);
+  return for_each_point<ConcurrencyTag>(n, patches.visit_order, advance, [&](Index i)
+  {
+    fits[i] = fit_height(points, patches.begin(i), row_end(i), i, frames[i], scale, sheet);
+  });
+}
+
 template <typename ConcurrencyTag>
 std::vector<Height_fit> compute_height_fits(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
                                             const std::vector<Oriented_frame>& frames,
                                             const Sheet_weights& sheet = Sheet_weights())
 {
-  std::vector<Height_fit> fits(points.size());
-  const std::vector<Index> ids = iota_indices(points.size());
-  // A first pass for the conditioning scale, then the fits: the scale only changes rounding.
-  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
-  {
-    double r = 0.;
-    for(const Index* it = patches.begin(i); it != patches.end(i); ++it)
-      r = (std::max)(r, (points[*it] - points[i]).norm());
-    fits[i].radius = r;
-    return true;
-  });
-  const double scale = median_radius(fits);
-  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
-  {
-    fits[i] = fit_height(points, patches.begin(i), patches.end(i), i, frames[i], scale, sheet);
-    return true;
-  });
+  std::vector<Height_fit> fits;
+  No_progress always;
+  compute_height_fits<ConcurrencyTag>(points, patches, frames, sheet, always, fits);
   return fits;
+}
+
+// The descriptor of every patch and its ring counts, one unit of progress per point; false if
+// `advance` stopped it.
+template <typename ConcurrencyTag, typename Advance>
+bool compute_height_ring_descriptors(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+                                     const std::vector<Oriented_frame>& frames, double r0, Advance& advance,
+                                     std::vector<Height_ring_descriptor>& descriptors,
+                                     std::vector<Ring_counts>& counts,
+                                     const Height_ring_layout& layout = Height_ring_layout())
+{
+  descriptors.resize(points.size());
+  counts.resize(points.size());
+  return for_each_point<ConcurrencyTag>(points.size(), patches.visit_order, advance, [&](Index i)
+  {
+    descriptors[i] = height_ring_descriptor(points, patches.begin(i), patches.end(i), i, frames[i], r0, layout,
+                                            counts[i]);
+  });
 }
 
 template <typename ConcurrencyTag>
 std::vector<Height_ring_descriptor>
 compute_height_ring_descriptors(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
                                 const std::vector<Oriented_frame>& frames, double r0,
-                                std::vector<Height_ring_descriptor>& counts,
+                                std::vector<Ring_counts>& counts,
                                 const Height_ring_layout& layout = Height_ring_layout())
 {
-  std::vector<Height_ring_descriptor> d(points.size());
-  counts.assign(points.size(), Height_ring_descriptor());
-  const std::vector<Index> ids = iota_indices(points.size());
-  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
-  {
-    d[i] = height_ring_descriptor(points, patches.begin(i), patches.end(i), i, frames[i], r0, layout, counts[i]);
-    return true;
-  });
+  std::vector<Height_ring_descriptor> d;
+  No_progress always;
+  compute_height_ring_descriptors<ConcurrencyTag>(points, patches, frames, r0, always, d, counts, layout);
   return d;
 }
 

@@ -21,7 +21,6 @@
 
 #include <CGAL/for_each.h>
 
-#include <atomic>
 #include <cmath>
 #include <vector>
 
@@ -47,51 +46,64 @@ struct Improved_settings
   double refit_below = 0.9;        // refit at the sheet fits' noise when it is below this fraction of the core's
 };
 
+// Units of progress per point in one iteration: neighbours, frames, orientation, core fits, the
+// sheet fits (1 + tilts, twice when they are refitted), descriptors, update. Stages that do not
+// run (no refit, no sheet weights) are skipped in one step, so that the progress reaches 1.
+inline std::size_t improved_progress_units(const Improved_settings& settings)
+{
+  return 6 + 2 * (1 + std::size_t(settings.tilts));
+}
+
 // One iteration of the improved filter (MST-oriented frames, height-ring descriptors, normal-height
 // update) on normalised positions.
 // No threshold to choose: the noise level is estimated on the current positions (so later
 // iterations, seeing less noise, move less) and every scale follows it.
-// `advance()` is called 3 times per point (frames and fits, descriptors, update) and stops the
-// iteration when it returns false; the function then returns false and `updated` is unspecified.
-// `peer_count[i]` receives the Kish effective number of peers of i, rounded.
-template <typename ConcurrencyTag, typename Advance>
+// Memory: what is kept per point is the K-point patch, the frame, the fit and the descriptor; the
+// peer window (5K points) is queried point by point in the update and never stored.
+// Progress: `improved_progress_units()` per point, inside every stage; when the callback stops the
+// run the function returns false as soon as the current stage has stopped, and `updated` is
+// unspecified. `peer_count[i]` receives the Kish effective number of peers of i, rounded.
+template <typename ConcurrencyTag>
 bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Improved_settings& settings,
-                        Advance& advance, std::vector<Eigen::Vector3d>& updated,
+                        Progress<ConcurrencyTag>& progress, std::vector<Eigen::Vector3d>& updated,
                         std::vector<std::size_t>& peer_count,
                         CGAL::Nonlocal_smoothing::Stage_times& times)
 {
   const unsigned int k = settings.k;
   const double radius = settings.radius;
-  Stopwatch watch;
   const std::size_t n = positions.size();
-  const std::vector<Index> ids = iota_indices(n);
+  const std::size_t fit_units = n * (1 + std::size_t(settings.tilts)); // one sheet-fit pass with its tilts
+  auto advance = [&progress]() { return progress.advance(); };
+  Stopwatch watch;
 
-  const unsigned int window_size = (unsigned int)(std::min<std::size_t>(n, settings.window));
-  const Patches window = compute_patches<ConcurrencyTag>(positions, window_size, 0.);
-  // Without a radius the patches are the window's nearest points: one KD-tree query per point.
-  Patches patches = (radius == 0. && k <= window_size) ? leading_patches(window, k)
-                                                       : compute_patches<ConcurrencyTag>(positions, k, radius);
+  const Neighbor_index index(positions);
+  Patches patches;
+  if(!compute_patches<ConcurrencyTag>(index, k, radius, advance, patches))
+    return false;
   // The sheet weights start from the patch's nearest points: rows by increasing distance (a radius
   // query reports them in no particular order; the k-nearest rows already are).
   if(radius != 0.)
     sort_patches_by_distance<ConcurrencyTag>(positions, patches);
   times.neighbors = watch.lap();
 
-  std::vector<Oriented_frame> frames = compute_pca_frames<ConcurrencyTag>(positions, patches);
-  mst_orient_frames(positions, patches, frames);
+  std::vector<Oriented_frame> frames;
+  if(!compute_pca_frames<ConcurrencyTag>(positions, patches, advance, frames))
+    return false;
+  mst_orient_frames<ConcurrencyTag>(positions, patches, frames, 10, advance);
+  if(progress.stopped())
+    return false;
   // The noise, measured first on the core of each patch (its nearest points, which stay on the
   // centre's side of a thin wall), sets the width of the sheet weights of the full fits.
   Sheet_weights sheet = settings.sheet;
-  if(sheet.tau_in_sigmas > 0.)
-  {
-    const unsigned int core_k = (std::min)(settings.noise_core, (unsigned int)(patches.stride));
-    const Patches core = leading_patches(window.stride >= core_k ? window : patches, core_k);
-    sheet.sigma = estimate_normal_noise_small_patches(compute_height_fits<ConcurrencyTag>(positions, core, frames), core_k);
-  }
   std::vector<Height_fit> fits;
   if(sheet.tau_in_sigmas > 0.)
   {
-    fits = compute_sheet_fits<ConcurrencyTag>(positions, patches, frames, sheet, settings.tilts);
+    const unsigned int core_k = (std::min)(settings.noise_core, (unsigned int)(patches.stride));
+    if(!compute_height_fits<ConcurrencyTag>(positions, patches, frames, Sheet_weights(), advance, fits, core_k))
+      return false;
+    sheet.sigma = estimate_normal_noise_small_patches(fits, core_k);
+    if(!compute_sheet_fits<ConcurrencyTag>(positions, patches, frames, sheet, settings.tilts, advance, fits))
+      return false;
     // Where even the cores reach across walls (walls about two spacings thick) the core noise is
     // too high and so is the width of the sheet weights; the sheet fits' own residuals then
     // measure less noise. Fit once more at that level.
@@ -99,29 +111,32 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Imp
     if(refined < settings.refit_below * sheet.sigma)
     {
       sheet.sigma = refined;
-      fits = compute_sheet_fits<ConcurrencyTag>(positions, patches, frames, sheet, settings.tilts);
+      if(!compute_sheet_fits<ConcurrencyTag>(positions, patches, frames, sheet, settings.tilts, advance, fits))
+        return false;
     }
+    else
+      progress.skip(fit_units);
   }
   else
-    fits = compute_height_fits<ConcurrencyTag>(positions, patches, frames);
-  bool go = true;
-  for(std::size_t i = 0; i < n && go; ++i)
-    go = advance();
+  {
+    progress.skip(n + fit_units); // the core fits and the refit do not run
+    if(!compute_height_fits<ConcurrencyTag>(positions, patches, frames, Sheet_weights(), advance, fits))
+      return false;
+    progress.skip(fit_units - n);
+  }
   times.frames = watch.lap();
-  if(!go)
-    return false;
 
   const double sigma = estimate_normal_noise(fits);
   const double r0 = median_radius(fits);
-  std::vector<Height_ring_descriptor> counts;
-  std::vector<Height_ring_descriptor> descriptors =
-    compute_height_ring_descriptors<ConcurrencyTag>(positions, patches, frames, r0 > 0. ? r0 : 1., counts);
-  normalize_descriptors(descriptors, counts, sigma);
-  for(std::size_t i = 0; i < n && go; ++i)
-    go = advance();
+  std::vector<Height_ring_descriptor> descriptors;
+  {
+    std::vector<Ring_counts> counts;
+    if(!compute_height_ring_descriptors<ConcurrencyTag>(positions, patches, frames, r0 > 0. ? r0 : 1., advance,
+                                                        descriptors, counts))
+      return false;
+    normalize_descriptors(descriptors, counts, sigma);
+  }
   times.descriptors = watch.lap();
-  if(!go)
-    return false;
 
   Normal_height_parameters param = settings.update;
   param.residual_spread = residual_spread(fits);
@@ -131,43 +146,37 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Imp
     sum += f.centre_height - f.fitted_height;
   param.global_mean_residual = sum / double(n);
 
+  const unsigned int window_size = (unsigned int)(std::min<std::size_t>(n, settings.window));
   updated.resize(n);
   peer_count.resize(n);
-  std::atomic<bool> stopped(false);
-  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
+  const bool done = for_each_point<ConcurrencyTag>(n, patches.visit_order, advance, [&](Index i)
   {
-    if(!advance())
-    {
-      stopped = true;
-      return false;
-    }
-    static thread_local std::vector<Index> scratch;
-    const Normal_height_result r = normal_height_update(i, positions, window.begin(i), window.end(i),
+    static thread_local std::vector<Index> window, scratch;
+    window.resize(window_size);
+    const Index w = index.query(i, window_size, 0., window.data());
+    const Normal_height_result r = normal_height_update(i, positions, window.data(), window.data() + w,
                                                         patches.begin(i), patches.end(i), frames, fits,
                                                         descriptors, param, scratch);
     updated[i] = r.position;
     peer_count[i] = std::size_t(std::lround(r.effective_peers));
-    return true;
   });
   times.update = watch.lap();
-  return !stopped;
+  return done;
 }
 
-// The improved filter: `settings.iterations` times `improved_iteration()`. Three units of progress
-// per point and iteration. Returns false, with `positions` unspecified, if the callback stopped it;
-// `frame` converts distances to the input's units.
+// The improved filter: `settings.iterations` times `improved_iteration()`. Returns false, with
+// `positions` unspecified, if the callback stopped it; `frame` converts distances to the input's units.
 template <typename ConcurrencyTag>
 bool improved_pipeline(std::vector<Eigen::Vector3d>& positions, const Improved_settings& settings,
                        Progress<ConcurrencyTag>& progress, const Normalized_frame& frame,
                        CGAL::Nonlocal_smoothing::Statistics& stats)
 {
-  auto advance = [&progress]() { return progress.advance(); };
   std::vector<Eigen::Vector3d> updated;
   std::vector<std::size_t> peer_count;
   for(unsigned int it = 0; it < settings.iterations; ++it)
   {
     CGAL::Nonlocal_smoothing::Iteration_statistics is;
-    if(!improved_iteration<ConcurrencyTag>(positions, settings, advance, updated, peer_count, is.times))
+    if(!improved_iteration<ConcurrencyTag>(positions, settings, progress, updated, peer_count, is.times))
       return false;
     record_iteration(positions, updated, peer_count, frame, is);
     positions.swap(updated);

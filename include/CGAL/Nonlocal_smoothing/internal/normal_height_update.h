@@ -95,13 +95,27 @@ normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
   }
   else
   {
-    scratch.assign(patch_begin, patch_end);
-    std::sort(scratch.begin(), scratch.end());
+    // The own patch is left out. The window is usually a nearest-first query of which the patch
+    // is the prefix (same query, fewer points): then it is skipped as a whole; otherwise each
+    // window point is looked up in the sorted patch.
+    const std::size_t patch_size = std::size_t(patch_end - patch_begin);
+    const bool prefix = std::size_t(window_end - window_begin) >= patch_size &&
+                        std::equal(patch_begin, patch_end, window_begin);
+    if(prefix)
+    {
+      window_begin += patch_size;
+      scratch.clear();
+    }
+    else
+    {
+      scratch.assign(patch_begin, patch_end);
+      std::sort(scratch.begin(), scratch.end());
+    }
     const double inv = 1. / (2. * param.bandwidth * 2. * double(Height_ring_layout::dimension));
     const double inv_sheet = param.sheet_tau > 0. ? 1. / (2. * param.sheet_tau * param.sheet_tau) : 0.;
     for(const Index* it = window_begin; it != window_end; ++it)
     {
-      if(std::binary_search(scratch.begin(), scratch.end(), *it))
+      if(!prefix && std::binary_search(scratch.begin(), scratch.end(), *it))
         continue;
       double w = param.peers == Normal_height_peers::SIMILAR
                    ? std::exp(-squared_distance(descriptors[i], descriptors[*it]) * inv)

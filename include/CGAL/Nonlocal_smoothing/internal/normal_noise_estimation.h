@@ -61,23 +61,29 @@ inline double residual_spread(const std::vector<Height_fit>& fits)
 }
 
 // Rescales descriptors to noise units: component k is divided by sigma / sqrt(m_k), m_k the median
-// number of points behind it, i.e. by the standard deviation a ring mean of pure noise would have.
-// Two patches of the same shape are then at squared distance about 2 x dimension, whatever the
-// noise level and the density.
+// number of points behind it (the ring's count for a ring mean, half of it for a harmonic), i.e. by
+// the standard deviation a ring mean of pure noise would have. Two patches of the same shape are
+// then at squared distance about 2 x dimension, whatever the noise level and the density.
 inline void normalize_descriptors(std::vector<Height_ring_descriptor>& descriptors,
-                                  const std::vector<Height_ring_descriptor>& counts, double sigma)
+                                  const std::vector<Ring_counts>& counts, double sigma)
 {
-  const std::size_t D = Height_ring_layout::dimension;
+  constexpr std::size_t R = Height_ring_layout::rings, H = Height_ring_layout::harmonics;
   if(!(sigma > 0.))
     return;
-  for(std::size_t k = 0; k < D; ++k)
+  std::vector<double> c(counts.size());
+  for(std::size_t r = 0; r < R; ++r)
   {
-    std::vector<double> c(counts.size());
     for(std::size_t i = 0; i < counts.size(); ++i)
-      c[i] = counts[i][k];
-    const double scale = std::sqrt((std::max)(median_of(c), 1.)) / sigma;
-    for(Height_ring_descriptor& d : descriptors)
-      d[k] *= scale;
+      c[i] = double(counts[i][r]);
+    // Halving every count halves their median exactly: the harmonics' median is half the ring's.
+    const double ring_median = median_of(c);
+    for(std::size_t q = 0; q <= H; ++q)
+    {
+      const double m = q == 0 ? ring_median : 0.5 * ring_median;
+      const double scale = std::sqrt((std::max)(m, 1.)) / sigma;
+      for(Height_ring_descriptor& d : descriptors)
+        d[r * (1 + H) + q] *= scale;
+    }
   }
 }
 

@@ -5,6 +5,7 @@
 #define CGAL_NONLOCAL_SMOOTHING_INTERNAL_ORIENTED_FRAMES_H
 
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/point_loop.h>
 
 #include <CGAL/for_each.h>
 
@@ -56,17 +57,89 @@ inline Oriented_frame pca_frame(const std::vector<Eigen::Vector3d>& points, cons
   return f;
 }
 
+// The PCA frame of every patch, one unit of progress per point; false if `advance` stopped it.
+template <typename ConcurrencyTag, typename Advance>
+bool compute_pca_frames(const std::vector<Eigen::Vector3d>& points, const Patches& patches, Advance& advance,
+                        std::vector<Oriented_frame>& frames)
+{
+  frames.resize(points.size());
+  return for_each_point<ConcurrencyTag>(points.size(), patches.visit_order, advance, [&](Index i)
+  {
+    frames[i] = pca_frame(points, patches.begin(i), patches.end(i));
+  });
+}
+
 template <typename ConcurrencyTag>
 std::vector<Oriented_frame> compute_pca_frames(const std::vector<Eigen::Vector3d>& points, const Patches& patches)
 {
-  std::vector<Oriented_frame> frames(points.size());
-  const std::vector<Index> ids = iota_indices(points.size());
-  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
-  {
-    frames[i] = pca_frame(points, patches.begin(i), patches.end(i));
-    return true;
-  });
+  std::vector<Oriented_frame> frames;
+  No_progress always;
+  compute_pca_frames<ConcurrencyTag>(points, patches, always, frames);
   return frames;
+}
+
+// The Riemannian graph of `mst_orient_frames()` in compressed rows: each point joined to the first
+// `graph_k` other members of its patch, symmetrised, each row sorted and without repeats. Rows are
+// filled in parallel from the patches and the reversed edges counted first, so that the graph
+// takes two arrays (about 2 graph_k indices per point) instead of one vector per point.
+struct Riemannian_graph
+{
+  std::vector<std::size_t> offsets; // row i is neighbors[offsets[i], offsets[i + 1])
+  std::vector<Index> neighbors;
+
+  const Index* begin(std::size_t i) const { return neighbors.data() + offsets[i]; }
+  const Index* end(std::size_t i) const { return neighbors.data() + offsets[i + 1]; }
+};
+
+template <typename ConcurrencyTag>
+Riemannian_graph riemannian_graph(const Patches& patches, unsigned int graph_k)
+{
+  const std::size_t n = patches.size();
+  auto out_edges = [&](std::size_t i, auto&& visit)
+  {
+    unsigned int taken = 0;
+    for(const Index* it = patches.begin(i); it != patches.end(i) && taken < graph_k; ++it)
+      if(*it != Index(i))
+      {
+        visit(*it);
+        ++taken;
+      }
+  };
+  // Degrees: the out-edges of i plus the edges pointing at i (counted sequentially: a scatter).
+  std::vector<std::size_t> degree(n + 1, 0);
+  for(std::size_t i = 0; i < n; ++i)
+    out_edges(i, [&](Index j) { ++degree[i]; ++degree[j]; });
+  Riemannian_graph g;
+  g.offsets.assign(n + 1, 0);
+  for(std::size_t i = 0; i < n; ++i)
+    g.offsets[i + 1] = g.offsets[i] + degree[i];
+  g.neighbors.resize(g.offsets[n]);
+  std::vector<std::size_t>& fill = degree; // reused as the write position of each row
+  for(std::size_t i = 0; i < n; ++i)
+    fill[i] = g.offsets[i];
+  for(std::size_t i = 0; i < n; ++i)
+    out_edges(i, [&](Index j) { g.neighbors[fill[i]++] = j; g.neighbors[fill[j]++] = Index(i); });
+  // Sorted rows without repeats, compacted in place (rows only shrink).
+  No_progress always;
+  for_each_point<ConcurrencyTag>(n, always, [&](Index i)
+  {
+    Index* b = g.neighbors.data() + g.offsets[i];
+    Index* e = g.neighbors.data() + g.offsets[i + 1];
+    std::sort(b, e);
+    fill[i] = std::size_t(std::unique(b, e) - b);
+  });
+  std::size_t written = 0;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const std::size_t begin = g.offsets[i];
+    g.offsets[i] = written;
+    std::copy(g.neighbors.begin() + begin, g.neighbors.begin() + begin + fill[i], g.neighbors.begin() + written);
+    written += fill[i];
+  }
+  g.offsets[n] = written;
+  g.neighbors.resize(written);
+  g.neighbors.shrink_to_fit();
+  return g;
 }
 
 inline void flip(Oriented_frame& f)
@@ -82,29 +155,15 @@ inline void flip(Oriented_frame& f)
 // algorithm from one seed per connected component orients each normal like its tree parent. The
 // seed is the point farthest from the centroid, its normal pointing away from the centroid
 // (outwards on a closed surface). Ties are broken by index, so the result is deterministic.
-// Returns the number of connected components.
-inline std::size_t mst_orient_frames(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
-                                     std::vector<Oriented_frame>& frames, unsigned int graph_k = 10)
+// Returns the number of connected components. One unit of progress per point; when `advance`
+// returns false the orientation stops there (the frames are then partly oriented).
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename Advance = No_progress>
+std::size_t mst_orient_frames(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+                              std::vector<Oriented_frame>& frames, unsigned int graph_k = 10,
+                              Advance&& advance = Advance())
 {
   const std::size_t n = points.size();
-  std::vector<std::vector<Index> > adjacency(n);
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    unsigned int taken = 0;
-    for(const Index* it = patches.begin(i); it != patches.end(i) && taken < graph_k; ++it)
-    {
-      if(*it == Index(i))
-        continue;
-      adjacency[i].push_back(*it);
-      adjacency[*it].push_back(Index(i));
-      ++taken;
-    }
-  }
-  for(std::vector<Index>& a : adjacency)
-  {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-  }
+  const Riemannian_graph adjacency = riemannian_graph<ConcurrencyTag>(patches, graph_k);
 
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for(const Eigen::Vector3d& p : points)
@@ -140,11 +199,13 @@ inline std::size_t mst_orient_frames(const std::vector<Eigen::Vector3d>& points,
       if(done[v])
         continue;
       done[v] = 1;
+      if(!advance())
+        return components;
       if(v != parent && frames[v].normal.dot(frames[parent].normal) < 0.)
         flip(frames[v]);
-      for(Index w : adjacency[v])
-        if(!done[w])
-          heap.push(Item(1. - std::abs(frames[v].normal.dot(frames[w].normal)), std::make_pair(w, v)));
+      for(const Index* w = adjacency.begin(v); w != adjacency.end(v); ++w)
+        if(!done[*w])
+          heap.push(Item(1. - std::abs(frames[v].normal.dot(frames[*w].normal)), std::make_pair(*w, v)));
     }
   }
   return components;

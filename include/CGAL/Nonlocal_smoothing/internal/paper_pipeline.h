@@ -44,6 +44,9 @@ struct Paper_settings
   bool principal_axes = true;    // descriptors written in the patches' principal axes
 };
 
+// Units of progress per point and iteration: descriptors, canonical frames, update.
+constexpr std::size_t paper_progress_units = 3;
+
 // The paper's filter on normalised positions: per iteration, K-nearest patches, RPCA singular-value
 // descriptors and a descriptor-space search for the patches within theta (once with scheme 2),
 // canonical frames, then every point moves to the mean of the flipped, aligned central points of its

@@ -5,11 +5,14 @@
 #define CGAL_NONLOCAL_SMOOTHING_INTERNAL_PATCHES_H
 
 #include <CGAL/Nonlocal_smoothing/internal/indices.h>
+#include <CGAL/Nonlocal_smoothing/internal/point_loop.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/assertions.h>
 #include <CGAL/property_map.h>
 #include <CGAL/Point_set_processing_3/internal/Neighbor_query.h>
 #include <CGAL/for_each.h>
+#include <CGAL/spatial_sort.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
 
 #include <Eigen/Core>
 
@@ -30,44 +33,58 @@ struct Patches
   std::size_t stride = 0;
   std::vector<Index> indices;   // size() * stride
   std::vector<Index> sizes;     // one per point
+  // The order in which the stages visit the points (empty: by index). Points that follow each
+  // other in a spatial sort share most of their neighbours, so their patches, frames and fits are
+  // read from cache instead of memory; no result depends on it.
+  std::vector<Index> visit_order;
 
   std::size_t size() const { return sizes.size(); }
   const Index* begin(std::size_t i) const { return indices.data() + i * stride; }
   const Index* end(std::size_t i) const { return begin(i) + sizes[i]; }
 };
 
-// Patches of `points` with K points each (the point and its K-1 nearest neighbours), through
-// CGAL's KD-tree. With `radius > 0`, as in `jet_smooth_point_set()`, a patch is the points within
-// `radius` (at most K; at least 3 points when the ball is almost empty).
-template <typename ConcurrencyTag>
-Patches compute_patches(const std::vector<Eigen::Vector3d>& points, unsigned int k, double radius)
+// CGAL's KD-tree (through `Neighbor_query`, as in `jet_smooth_point_set()`) over `points`, built
+// once and queried by every stage of an iteration. `points` must outlive it and stay unchanged.
+class Neighbor_index
 {
   typedef CGAL::Simple_cartesian<double> Kernel;
   typedef Kernel::Point_3 Point;
   typedef CGAL::Point_set_processing_3::internal::Neighbor_query<Kernel, std::vector<Point>&,
                                                                  CGAL::Identity_property_map<Point> > Query;
 
-  std::vector<Point> cgal_points;
-  cgal_points.reserve(points.size());
-  for(const Eigen::Vector3d& p : points)
-    cgal_points.emplace_back(p.x(), p.y(), p.z());
-  Query query(cgal_points, CGAL::Identity_property_map<Point>());
+public:
+  explicit Neighbor_index(const std::vector<Eigen::Vector3d>& points)
+    : m_points(cgal_points(points)), m_query(m_points, CGAL::Identity_property_map<Point>())
+  {}
 
-  Patches patches;
-  patches.stride = k;
-  patches.indices.assign(points.size() * k, 0);
-  patches.sizes.assign(points.size(), 0);
+  Neighbor_index(const Neighbor_index&) = delete;
+  Neighbor_index& operator=(const Neighbor_index&) = delete;
 
-  const std::vector<Index> ids = iota_indices(points.size());
+  std::size_t size() const { return m_points.size(); }
 
-  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
+  // The indices sorted along a Hilbert curve (`CGAL::spatial_sort()`): a visit order for the stages.
+  std::vector<Index> spatial_order() const
   {
-    Index* row = patches.indices.data() + std::size_t(i) * k;
+    std::vector<Index> order(m_points.size());
+    for(std::size_t i = 0; i < order.size(); ++i)
+      order[i] = Index(i);
+    // Keyed by Index: the sort's traits take the key type of their map for the sorted values.
+    typedef boost::iterator_property_map<const Point*, boost::typed_identity_property_map<Index>, Point, const Point&> Map;
+    typedef CGAL::Spatial_sort_traits_adapter_3<Kernel, Map> Traits;
+    CGAL::spatial_sort(order.begin(), order.end(), Traits(Map(m_points.data())));
+    return order;
+  }
+
+  // The patch of point i in `row` (room for k entries), i first: i and its k-1 nearest neighbours
+  // by increasing distance, or with `radius > 0` the points within `radius` (at most k, in no
+  // particular order; at least 3 when the ball is almost empty). Returns the patch's size.
+  Index query(Index i, unsigned int k, double radius, Index* row) const
+  {
     Index n = 0;
     bool has_self = false;
     auto output = boost::make_function_output_iterator([&](const typename Query::input_iterator& it)
     {
-      const Index j = Index(it - cgal_points.begin());
+      const Index j = Index(it - m_points.begin());
       // A radius query that finds too few points is completed by a k-nearest query, which reports
       // some of the same points again.
       if(n < k && (radius == 0. || std::find(row, row + n, j) == row + n))
@@ -78,7 +95,7 @@ Patches compute_patches(const std::vector<Eigen::Vector3d>& points, unsigned int
     });
     // Neighbor_query reports k+1 points for a k-nearest query (the query point comes first); a
     // radius query with fewer than 3 points falls back to the 3 nearest neighbours.
-    query.get_iterators(cgal_points[i], k - 1, radius, output, 3);
+    m_query.get_iterators(m_points[i], k - 1, radius, output, 3);
     // With duplicate points the query may report a twin instead of the point itself; the patch is
     // defined around this point, so it takes the last slot.
     if(!has_self)
@@ -88,9 +105,47 @@ Patches compute_patches(const std::vector<Eigen::Vector3d>& points, unsigned int
       row[n - 1] = i;
     }
     std::swap(*std::find(row, row + n, i), row[0]);
-    patches.sizes[i] = n;
-    return true;
+    return n;
+  }
+
+private:
+  static std::vector<Point> cgal_points(const std::vector<Eigen::Vector3d>& points)
+  {
+    std::vector<Point> p;
+    p.reserve(points.size());
+    for(const Eigen::Vector3d& q : points)
+      p.emplace_back(q.x(), q.y(), q.z());
+    return p;
+  }
+
+  std::vector<Point> m_points; // not const: Neighbor_query takes a mutable range
+  const Query m_query;
+};
+
+// Patches of every point with K points each (the point and its K-1 nearest neighbours); with
+// `radius > 0`, as in `jet_smooth_point_set()`, the points within `radius` (see
+// `Neighbor_index::query()`). One unit of progress per point; returns false if `advance` stopped it.
+template <typename ConcurrencyTag, typename Advance>
+bool compute_patches(const Neighbor_index& index, unsigned int k, double radius, Advance& advance, Patches& patches)
+{
+  const std::size_t n = index.size();
+  patches.stride = k;
+  patches.indices.assign(n * k, 0);
+  patches.sizes.assign(n, 0);
+  patches.visit_order = index.spatial_order();
+  return for_each_point<ConcurrencyTag>(n, patches.visit_order, advance, [&](Index i)
+  {
+    patches.sizes[i] = index.query(i, k, radius, patches.indices.data() + std::size_t(i) * k);
   });
+}
+
+template <typename ConcurrencyTag>
+Patches compute_patches(const std::vector<Eigen::Vector3d>& points, unsigned int k, double radius)
+{
+  const Neighbor_index index(points);
+  Patches patches;
+  No_progress always;
+  compute_patches<ConcurrencyTag>(index, k, radius, always, patches);
   return patches;
 }
 
@@ -118,8 +173,8 @@ inline Patches leading_patches(const Patches& wider, unsigned int k)
 template <typename ConcurrencyTag>
 void sort_patches_by_distance(const std::vector<Eigen::Vector3d>& points, Patches& patches)
 {
-  const std::vector<Index> ids = iota_indices(points.size());
-  CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
+  No_progress always;
+  for_each_point<ConcurrencyTag>(points.size(), always, [&](Index i)
   {
     Index* row = patches.indices.data() + std::size_t(i) * patches.stride;
     const Eigen::Vector3d& c = points[i];
@@ -129,7 +184,6 @@ void sort_patches_by_distance(const std::vector<Eigen::Vector3d>& points, Patche
         const double da = (points[a] - c).squaredNorm(), db = (points[b] - c).squaredNorm();
         return da < db || (da == db && a < b);
       });
-    return true;
   });
 }
 

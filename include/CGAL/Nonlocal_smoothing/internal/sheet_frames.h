@@ -48,22 +48,32 @@ inline Oriented_frame tilt_frame(const Oriented_frame& f, const Height_fit& fit)
 
 // Sheet-following fits of every patch (`Sheet_weights`), with the frames turned to each fit's
 // tangent plane and fitted again, `tilts` times. `sheet.sigma` is the noise that sets the weights.
+// One unit of progress per point and fit (1 + tilts); false if `advance` stopped it.
+template <typename ConcurrencyTag, typename Advance>
+bool compute_sheet_fits(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+                        std::vector<Oriented_frame>& frames, const Sheet_weights& sheet, unsigned int tilts,
+                        Advance& advance, std::vector<Height_fit>& fits)
+{
+  if(!compute_height_fits<ConcurrencyTag>(points, patches, frames, sheet, advance, fits))
+    return false;
+  No_progress always;
+  for(unsigned int t = 0; t < tilts; ++t)
+  {
+    for_each_point<ConcurrencyTag>(points.size(), always, [&](Index i) { frames[i] = tilt_frame(frames[i], fits[i]); });
+    if(!compute_height_fits<ConcurrencyTag>(points, patches, frames, sheet, advance, fits))
+      return false;
+  }
+  return true;
+}
+
 template <typename ConcurrencyTag>
 std::vector<Height_fit> compute_sheet_fits(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
                                            std::vector<Oriented_frame>& frames, const Sheet_weights& sheet,
                                            unsigned int tilts)
 {
-  std::vector<Height_fit> fits = compute_height_fits<ConcurrencyTag>(points, patches, frames, sheet);
-  const std::vector<Index> ids = iota_indices(points.size());
-  for(unsigned int t = 0; t < tilts; ++t)
-  {
-    CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
-    {
-      frames[i] = tilt_frame(frames[i], fits[i]);
-      return true;
-    });
-    fits = compute_height_fits<ConcurrencyTag>(points, patches, frames, sheet);
-  }
+  std::vector<Height_fit> fits;
+  No_progress always;
+  compute_sheet_fits<ConcurrencyTag>(points, patches, frames, sheet, tilts, always, fits);
   return fits;
 }
 
