@@ -7,6 +7,8 @@
 #include <CGAL/Nonlocal_smoothing/support/mesh_sampling.h>
 #include <CGAL/Nonlocal_smoothing/support/smooth_with_options.h>
 
+#include <CGAL/jet_smooth_point_set.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -32,6 +34,8 @@ po::options_description benchmark_options()
     ("noise", po::value<std::string>()->value_name("L"), "noise sigma / bounding-box diagonal (default 0.01)")
     ("seed", po::value<std::string>()->value_name("S"), "sampling and noise seed (default 1)")
     ("csv", po::value<std::string>()->value_name("FILE"), "append one line of results to FILE (header written if new)")
+    ("default-call", "the library's default call: K, window and iterations chosen by the library, not 100 and 1")
+    ("jet", "time CGAL::jet_smooth_point_set() with K = 100 (or -k) on the same cloud instead: the peer of the scan targets")
     ("help,h", "this help");
   return d;
 }
@@ -54,7 +58,38 @@ const char* usage =
   "nonlocal_speed_benchmark [options]: time and peak memory of one call of\n"
   "CGAL::nonlocal_position_smooth_point_set() on a noisy sample of a mesh, per stage.\n"
   "The algorithm's options are the nonlocal_smooth tool's, with two defaults of this\n"
-  "benchmark: K = 100 and one iteration.\n";
+  "benchmark: K = 100 and one iteration (--default-call: the library's own defaults).\n";
+
+// The peer of the scan targets, timed like the smoother: one call on the same cloud.
+int run_jet(const std::string& model, std::size_t n, std::vector<NS::Point_3>& points, unsigned int k,
+            const NS::Smoothing_options& o, double rss_before, const std::string& csv)
+{
+  Timer timer;
+  if(o.sequential)
+    CGAL::jet_smooth_point_set<CGAL::Sequential_tag>(points, k);
+  else
+  {
+    const NS::Thread_limit limit(o.threads);
+    CGAL::jet_smooth_point_set<CGAL::Parallel_tag>(points, k);
+  }
+  const double seconds = timer.seconds();
+  const double peak = process_peak_rss_mb();
+  const std::string tag = o.sequential ? "sequential" : "parallel";
+  std::cout << std::fixed << std::setprecision(3) << model_name(model) << " N=" << n << " method=jet K=" << k
+            << " tag=" << tag << "\n  total " << seconds << " s, peak RSS " << std::setprecision(1) << peak
+            << " MiB (before the call " << rss_before << " MiB)\n";
+  if(!csv.empty())
+  {
+    const bool fresh = !std::filesystem::exists(csv);
+    std::ofstream out(csv, std::ios::app);
+    if(fresh)
+      out << "model,variant,n,K,theta,cap,window,scheme,iters,tag,seconds,peak_rss_mb,rss_before_mb,mean_similar,"
+             "max_similar,t_neighbors,t_descriptors,t_frames,t_search_index,t_update\n";
+    out << std::setprecision(6) << std::defaultfloat << model_name(model) << ",jet," << n << ',' << k << ",0,0,0,0,1,"
+        << tag << ',' << seconds << ',' << peak << ',' << rss_before << ",0,0,0,0,0,0,0\n";
+  }
+  return 0;
+}
 
 } // namespace
 
@@ -68,6 +103,7 @@ int main(int argc, char** argv)
     std::size_t n = 50000;
     double noise = 0.01;
     unsigned int seed = 1;
+    bool default_call = false, jet = false;
     for(const NS::Command_line::Option& option : command_line.others)
     {
       const std::string& v = option.value;
@@ -81,14 +117,16 @@ int main(int argc, char** argv)
       else if(option.name == "noise") noise = NS::parse_number(option.written, v, 0, true);
       else if(option.name == "seed") seed = unsigned(NS::parse_unsigned(option.written, v, 0, 0xffffffffu));
       else if(option.name == "csv") csv = v;
+      else if(option.name == "default-call") default_call = true;
+      else if(option.name == "jet") jet = true;
     }
     if(!command_line.positional.empty())
       throw NS::Option_error("unexpected argument '" + command_line.positional.front() + "' (see --help)");
     NS::Smoothing_options o = command_line.smoothing;
     // This benchmark's protocol: K = 100 and one iteration, whatever the library's defaults.
-    if(!o.neighbors)
+    if(!o.neighbors && (!default_call || jet))
       o.neighbors = 100;
-    if(!o.iterations)
+    if(!o.iterations && !default_call)
       o.iterations = 1;
     NS::check_smoothing_options(o);
     const std::string tag = o.sequential ? "sequential" : "parallel";
@@ -96,6 +134,9 @@ int main(int argc, char** argv)
     NS::Surface_mesh mesh = NS::read_mesh(model_path(NONLOCAL_MESH_DIR, model));
     std::vector<NS::Point_3> points = noisy_copy(ground_truth(mesh, n, seed), noise, seed);
     const double rss_before = current_rss_mb();
+
+    if(jet)
+      return run_jet(model, n, points, *o.neighbors, o, rss_before, csv);
 
     Timer timer;
     const NL::Statistics stats = [&] {

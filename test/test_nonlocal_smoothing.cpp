@@ -173,6 +173,14 @@ static void schemes_and_cap()
     NLP::combine(base, NLP::maximum_similar_patches(std::size_t(10))));
   NL_CHECK(sc.iterations[0].max_similar_patches <= 10 && sc.iterations[0].min_similar_patches >= 1);
   NL_CHECK(s1.iterations[0].max_similar_patches > 10);
+  // A cap of at least the number of points (here the largest size_t) is no cap: the same similar
+  // sets, and the same points up to the order of the sums.
+  std::vector<Point> g = pts;
+  const NL::Statistics sg = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(g,
+    NLP::combine(base, CGAL::parameters::number_of_iterations(2u),
+                 NLP::maximum_similar_patches((std::numeric_limits<std::size_t>::max)())));
+  NL_CHECK(sg.iterations[1].max_similar_patches == s1.iterations[1].max_similar_patches);
+  NL_CHECK(max_distance(g, b) < 1e-12);
 
   // A neighbourhood radius (input units) limits patches like jet smoothing does.
   std::vector<Point> f = pts;

@@ -263,7 +263,10 @@ nonlocal_position_smooth_point_set(PointRange& points,
                                  Nonlocal_smoothing::default_similarity_threshold);
   paper.scheme = choose_parameter(get_parameter(np, NLnp::iteration_scheme),
                                   Nonlocal_smoothing::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES);
+  // A cap of at least the number of points keeps every patch within theta, like no cap.
   paper.cap = choose_parameter(get_parameter(np, NLnp::maximum_similar_patches), std::size_t(0));
+  if(paper.cap >= n)
+    paper.cap = 0;
   paper.principal_axes = choose_parameter(get_parameter(np, NLnp::descriptor_frame),
                                           Nonlocal_smoothing::Descriptor_frame::PRINCIPAL_AXES)
                          == Nonlocal_smoothing::Descriptor_frame::PRINCIPAL_AXES;

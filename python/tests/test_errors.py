@@ -141,3 +141,11 @@ def test_numpy_integers_and_floats_are_accepted():
     points = noisy_cube(200)
     assert np.array_equal(smooth(points, k=np.int32(10), iterations=np.uint8(1), radius=np.float32(0.0)),
                           smooth(points, k=10, iterations=1))
+
+
+def test_the_largest_cap_is_no_cap():
+    # The largest size_t is a valid cap; like any cap of at least the number of points, it keeps
+    # every similar patch (no std::length_error from reserving it).
+    points = noisy_cube(200)
+    assert np.allclose(smooth(points, variant="paper", k=10, max_similar=2**64 - 1),
+                       smooth(points, variant="paper", k=10), rtol=0, atol=1e-12)

@@ -11,7 +11,7 @@
 #include <CGAL/property_map.h>
 #include <CGAL/Point_set_processing_3/internal/Neighbor_query.h>
 #include <CGAL/for_each.h>
-#include <CGAL/spatial_sort.h>
+#include <CGAL/hilbert_sort.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 
 #include <Eigen/Core>
@@ -62,7 +62,8 @@ public:
 
   std::size_t size() const { return m_points.size(); }
 
-  // The indices sorted along a Hilbert curve (`CGAL::spatial_sort()`): a visit order for the stages.
+  // The indices sorted along a Hilbert curve (`CGAL::hilbert_sort()`; not `spatial_sort()`, whose
+  // multiscale rounds put far-apart points next to each other): a visit order for the stages.
   std::vector<Index> spatial_order() const
   {
     std::vector<Index> order(m_points.size());
@@ -71,7 +72,7 @@ public:
     // Keyed by Index: the sort's traits take the key type of their map for the sorted values.
     typedef boost::iterator_property_map<const Point*, boost::typed_identity_property_map<Index>, Point, const Point&> Map;
     typedef CGAL::Spatial_sort_traits_adapter_3<Kernel, Map> Traits;
-    CGAL::spatial_sort(order.begin(), order.end(), Traits(Map(m_points.data())));
+    CGAL::hilbert_sort(order.begin(), order.end(), Traits(Map(m_points.data())));
     return order;
   }
 
