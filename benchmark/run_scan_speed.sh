@@ -4,7 +4,8 @@
 # configuration so that each peak RSS is its own. Usage:
 #   cmake --build BUILD_DIR --target nonlocal_speed_benchmark
 #   benchmark/run_scan_speed.sh BUILD_DIR OUT_DIR [N ...]      (default N: 100000 1000000)
-# Writes OUT_DIR/scan_speed.log and OUT_DIR/scan_speed.csv; the summary lines give the time ratio
+# Writes OUT_DIR/scan_speed.log, OUT_DIR/scan_speed.csv and the plot OUT_DIR/scan_speed.png
+# (scan_speed_report.py, with Debian's python3-matplotlib); the summary lines give the time ratio
 # (default call / jet) and the call's memory per point ((peak RSS - RSS before the call) / N).
 set -euo pipefail
 BUILD=${1:?build directory}
@@ -20,17 +21,5 @@ for n in "${SIZES[@]}"; do
   "$S" --points "$n" --jet --csv "$OUT/scan_speed.csv" | tee -a "$OUT/scan_speed.log"
   "$S" --points "$n" --default-call --csv "$OUT/scan_speed.csv" | tee -a "$OUT/scan_speed.log"
 done
-python3 - "$OUT/scan_speed.csv" <<'PY' | tee -a "$OUT/scan_speed.log"
-import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1])))
-for n in sorted({int(r["n"]) for r in rows}):
-    jet = [r for r in rows if int(r["n"]) == n and r["variant"] == "jet"]
-    ours = [r for r in rows if int(r["n"]) == n and r["variant"] != "jet"]
-    if not jet or not ours:
-        continue
-    j, o = jet[-1], ours[-1]
-    per_point = (float(o["peak_rss_mb"]) - float(o["rss_before_mb"])) * 2**20 / n
-    print(f"N={n}: default call (K={o['K']}, window={o['window']}, {o['iters']} iterations) "
-          f"{float(o['seconds']):.2f} s, jet K={j['K']} {float(j['seconds']):.2f} s, "
-          f"ratio {float(o['seconds']) / float(j['seconds']):.2f}; call memory {per_point:.0f} bytes per point")
-PY
+/usr/bin/python3 "$(dirname "$0")/scan_speed_report.py" "$OUT/scan_speed.csv" "$OUT/scan_speed.png" \
+  | tee -a "$OUT/scan_speed.log"

@@ -217,7 +217,7 @@ py::object smooth(const py::object& points, const py::object& variant, const py:
 #endif
       return smooth_rows_of<CGAL::Sequential_tag>(rows, r, callback);
     },
-    !sequential, progress);
+    progress);
   if(return_statistics)
     return py::make_tuple(result, to_dict(stats));
   return std::move(result);

@@ -36,26 +36,20 @@ struct Cancelled : std::runtime_error
 };
 
 constexpr std::chrono::milliseconds poll_interval(50);
-constexpr std::chrono::milliseconds callback_pause(5);
 
-// `work(callback)` returns the Statistics of the library's call made with `callback`;
-// `asynchronous_callback`: the call uses Parallel_tag, whose callback runs on a thread of its own.
+// `work(callback)` returns the Statistics of the library's call made with `callback`.
 // Rethrows what the work threw; raises the Python exception of a signal handler (KeyboardInterrupt)
 // or of the progress callable, or Cancelled if the callable returned a false value other than None.
 template <typename Work>
-Statistics watched_run(const Work& work, bool asynchronous_callback, const pybind11::object& progress)
+Statistics watched_run(const Work& work, const pybind11::object& progress)
 {
   namespace py = pybind11;
   std::atomic<double> advancement{0.};
   std::atomic<bool> stop{false};
   const std::function<bool(double)> callback = [&](double a) {
+    // With Parallel_tag this runs on CGAL's progress thread, which the library itself paces (a
+    // few milliseconds between calls), so that it does not take a core from the workers.
     advancement.store(a, std::memory_order_relaxed);
-    // With Parallel_tag, CGAL calls the callback in a loop on a thread of its own, every 10 us: on
-    // a few cores that thread slows the workers down by 15-40% (measured on 2 cores). Sleeping
-    // here, on that thread only, bounds its wake-ups; the workers read the stop flag that CGAL
-    // sets when this returns false, so a stop still takes effect within a few milliseconds.
-    if(asynchronous_callback)
-      std::this_thread::sleep_for(callback_pause);
     return !stop.load(std::memory_order_relaxed);
   };
 
