@@ -13,9 +13,13 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <limits>
+#include <memory>
+#include <new>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -216,8 +220,50 @@ static void planar_grid(const NP& np, const char* name, int side)
   NL_CHECK(off_plane < 1e-12);
 }
 
+// An RpcaTraits model whose decompositions fail with std::bad_alloc after a number of calls: an
+// allocation failure inside a parallel stage while the progress thread of Parallel_tag runs must
+// reach the caller as the same exception (not std::terminate), with the points unchanged.
+class Failing_rpca_traits : public CGAL::Eigen_rpca_traits
+{
+public:
+  explicit Failing_rpca_traits(std::size_t calls_before_failure = 0) : m_left(new std::atomic<long>(long(calls_before_failure))) {}
+  Result decompose(const Matrix& m) const
+  {
+    if(--*m_left < 0)
+      throw std::bad_alloc();
+    return CGAL::Eigen_rpca_traits::decompose(m);
+  }
+
+private:
+  std::shared_ptr<std::atomic<long> > m_left; // shared by the copies the function makes
+};
+
+static void allocation_failure_while_progress_runs()
+{
+  const std::vector<Point> pts = noisy_sphere(cloud_size, 5);
+  for(int parallel = 0; parallel < 2; ++parallel)
+  {
+    std::vector<Point> p = pts;
+    std::size_t calls = 0;
+    const std::function<bool(double)> count = [&calls](double) { ++calls; return true; };
+    const auto np = NLP::combine(paper, NLP::rpca_traits(Failing_rpca_traits(cloud_size / 2)),
+                                 CGAL::parameters::callback(count));
+    bool caught = false;
+    try
+    {
+      if(parallel)
+        smooth<CGAL::Parallel_tag>(p, np);
+      else
+        smooth<CGAL::Sequential_tag>(p, np);
+    }
+    catch(const std::bad_alloc&) { caught = true; }
+    NL_CHECK(caught && p == pts && calls > 0);
+  }
+}
+
 int main()
 {
+  allocation_failure_while_progress_runs();
   const Point on_sphere = noisy_sphere(cloud_size, 1)[17];
   many_copies(improved, "improved", on_sphere, true);
   many_copies(paper, "paper", on_sphere, true);
