@@ -8,6 +8,8 @@
 #include <CGAL/Nonlocal_smoothing/support/smooth_with_options.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -48,6 +50,23 @@ const po::options_description& all_options()
     return d;
   }();
   return all;
+}
+
+// FNV-1a over the bits of the smoothed coordinates: two runs print the same digest iff their outputs
+// are bitwise equal (up to hash collisions), so a speed change can be checked not to change results.
+std::uint64_t output_digest(const std::vector<NS::Point_3>& points)
+{
+  std::uint64_t h = 14695981039346656037ull;
+  for(const NS::Point_3& p : points)
+    for(int d = 0; d < 3; ++d)
+    {
+      const double c = p[d];
+      unsigned char bytes[sizeof(double)];
+      std::memcpy(bytes, &c, sizeof(double));
+      for(unsigned char b : bytes)
+        h = (h ^ b) * 1099511628211ull;
+    }
+  return h;
 }
 
 const char* usage =
@@ -124,7 +143,7 @@ int main(int argc, char** argv)
       std::cout << " threads=" << *o.threads;
     std::cout << "\n"
               << "  total " << seconds << " s, peak RSS " << std::setprecision(1) << peak << " MiB (before the call "
-              << rss_before << " MiB)\n";
+              << rss_before << " MiB), output digest " << std::hex << output_digest(points) << std::dec << "\n";
     std::cout << "  iter  similar(mean/min/max)   neighbors descriptors  frames  search_index  update   total\n";
     for(std::size_t i = 0; i < stats.iterations.size(); ++i)
     {

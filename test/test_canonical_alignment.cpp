@@ -1,10 +1,12 @@
 // Stage 4: canonical frames and the paper's 8-flip octant test. The fast sigma (stored signed axes,
 // 64 dot products) equals a literal flip-split-PCA per pair; a patch and a rotated, reflected copy
-// are aligned back onto each other; degenerate patches give finite frames.
+// are aligned back onto each other; degenerate patches give finite frames; the float screening of
+// best_flip stays within its error bound and picks the double test's flip.
 #include <CGAL/Nonlocal_smoothing/internal/canonical_alignment.h>
 #include "test_support.h"
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <random>
 
 namespace NL = CGAL::Nonlocal_smoothing::internal;
@@ -134,5 +136,74 @@ int main()
   }
   // All octants empty on one side: every flip ties at 0 and the identity wins.
   NL_CHECK(NL::best_flip(canonical(zero), canonical(zero)) == 0);
+  NL_CHECK(NL::exact_best_flip(canonical(zero), canonical(zero)) == 0);
+
+  // apply_flip by hand: flip 5 negates axes 0 and 2; -0 as a negation would give it.
+  NL_CHECK(NL::apply_flip(5, Eigen::Vector3d(1., 2., 3.)) == Eigen::Vector3d(-1., 2., -3.));
+  NL_CHECK(std::signbit(NL::apply_flip(1, Eigen::Vector3d(0., 0., 0.)).x()));
+
+  // Near flips by hand: within 1.5 of the smallest (1) are 1 and 2.5, flips 0 and 3.
+  const float hand[8] = { 1.f, 3.f, 2.75f, 2.5f, 9.f, 8.f, 7.f, 6.f };
+  NL_CHECK(NL::screening_near_flips(hand, 1.5f) == 0x9u);
+  // The bound's tiers: none for nearly parallel axes.
+  NL_CHECK(NL::screening_bound(1e-5f) < 0.f && NL::screening_bound(1e-3f) > NL::screening_bound(0.5f));
+
+  // The float screening against the double sigma on random pairs: within its bound whenever it has
+  // one, identical to the portable form, and the screened best flip equals the double test's. The
+  // pairs include near copies (nearly parallel axes, no bound), sparse octants, mirror images (exact
+  // ties between flips) and a large tie tolerance.
+  {
+    std::uniform_real_distribution<double> unit(0., 1.);
+    int screened = 0, total = 0;
+    for(int t = 0; t < 3000; ++t)
+    {
+      const int k = 8 + int(unit(rng) * 100);
+      const Matrix a = random_patch(rng, k);
+      Matrix b;
+      const int kind = t % 4;
+      if(kind == 0)
+        b = random_patch(rng, 8 + int(unit(rng) * 100));
+      else if(kind == 1) // a near copy, rotated a little
+      {
+        const double angle = std::pow(10., -1. - 5. * unit(rng));
+        b = Eigen::AngleAxisd(angle, Eigen::Vector3d(1., unit(rng), 2.).normalized()).toRotationMatrix() * a;
+      }
+      else if(kind == 2) // a mirror image
+      {
+        b = a;
+        b.row(t % 3) *= -1.;
+      }
+      else // a noisy copy
+      {
+        std::normal_distribution<double> g(0., std::pow(10., -4. * unit(rng)));
+        b = a;
+        for(Eigen::Index c = 0; c < b.cols(); ++c)
+          b.col(c) += Eigen::Vector3d(g(rng), g(rng), g(rng));
+      }
+      const NL::Canonical_patch ca = canonical(a), cb = canonical(b);
+      double exact[8];
+      float fast[8], portable[8];
+      NL::flip_offsets(ca, cb, exact);
+      const float closest = NL::screening_flip_offsets(ca, cb, fast);
+      NL_CHECK(NL::screening_flip_offsets_scalar(ca, cb, portable) == closest);
+      for(int f = 0; f < 8; ++f)
+        NL_CHECK(fast[f] == portable[f]);
+      const float bound = NL::screening_bound(closest);
+      if(bound >= 0.f)
+        for(int f = 0; f < 8; ++f)
+          NL_CHECK(std::abs(double(fast[f]) - exact[f]) <= bound);
+      for(double tolerance : { 1e-9, 0.05 })
+      {
+        NL_CHECK(NL::best_flip(ca, cb, tolerance) == NL::exact_best_flip(ca, cb, tolerance));
+        const unsigned near = NL::screened_flips(ca, cb, tolerance);
+        screened += (near & (near - 1)) == 0 ? 1 : 0;
+        ++total;
+      }
+    }
+    // The screening must decide a fair share of the pairs (nearly all random ones; near copies have
+    // nearly parallel axes and mirror images exact ties, both left to the double test).
+    NL_CHECK(screened > total / 8);
+    NL_CHECK(screened < total);
+  }
   return nonlocal_test_result();
 }

@@ -13,15 +13,26 @@
 #include <cmath>
 #include <vector>
 
+// SSE2 (any x86-64 compiler) for the float screening of best_flip; a portable form otherwise.
+#if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
+#define CGAL_NONLOCAL_SMOOTHING_SSE
+#include <emmintrin.h>
+#endif
+
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
 namespace Nonlocal_smoothing {
 namespace internal {
 
-// Flip f in 0..7 negates canonical axis k iff bit k of f is set (f = 0 is the identity).
+// Flip f in 0..7 negates canonical axis k iff bit k of f is set (f = 0 is the identity). A product
+// by +-1 (exact, so equal to a negation bit for bit) rather than a branch per axis: the update
+// applies a different flip to every similar patch, which a branch would mispredict.
 inline Eigen::Vector3d apply_flip(int f, const Eigen::Vector3d& v)
 {
-  return Eigen::Vector3d((f & 1) ? -v.x() : v.x(), (f & 2) ? -v.y() : v.y(), (f & 4) ? -v.z() : v.z());
+  static const double signs[8][3] = { { 1., 1., 1. }, { -1., 1., 1. }, { 1., -1., 1. }, { -1., -1., 1. },
+                                      { 1., 1., -1. }, { -1., 1., -1. }, { 1., -1., -1. }, { -1., -1., -1. } };
+  const double* s = signs[f];
+  return Eigen::Vector3d(s[0] * v.x(), s[1] * v.y(), s[2] * v.z());
 }
 
 // Octant q of a canonical point: bit k set iff coordinate k is negative (0 counts as positive).
@@ -32,19 +43,22 @@ inline int octant_of(const Eigen::Vector3d& v)
 
 // Everything the paper's position update needs from one patch, precomputed once per iteration so
 // that comparing two patches costs 64 dot products. The fields read for every similar pair come
-// first (they span 4 cache lines); the query-only ones after.
+// first (two cache lines: the float axes of the screening test, the mask, the centre); the double
+// axes are read only when the screening cannot decide (see best_flip), the query-only fields last.
 struct alignas(64) Canonical_patch
 {
+  // `axes` rounded to float, for the screening test of best_flip.
+  float axes_f[3][8] = {};
+  // Bit q: octant q holds at least 3 points; octants with fewer contribute 0 to sigma.
+  unsigned char valid_octants = 0;
+  // The central point in canonical coordinates.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   // Largest-eigenvalue eigenvector e_q of each octant sub-patch (centred on its own mean),
   // premultiplied by the octant's sign pattern S_q, stored by coordinate (axes[d][q]) so that the
   // 64 terms of a pair are computed in vector registers. With this sign folding, the term of
   // Eq. (match_patch_by_eight) for query octant q against a candidate flipped by f is a plain dot
   // product of stored axes (see flip_offsets).
   double axes[3][8] = {};
-  // The central point in canonical coordinates.
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  // Bit q: octant q holds at least 3 points; octants with fewer contribute 0 to sigma.
-  unsigned char valid_octants = 0;
 
   // Rows: eigenvectors of the patch covariance M M^T, eigenvalue decreasing, signed as explained at
   // signed_eigenframe(). This is the paper's map F: canonical = frame * (p - mean).
@@ -136,7 +150,10 @@ inline Canonical_patch make_canonical_patch(const Eigen::Vector3d& mean,
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(covariance[q]);
     const Eigen::Vector3d axis = apply_flip(q, es.eigenvectors().col(2));
     for(int d = 0; d < 3; ++d)
+    {
       cp.axes[d][q] = axis(d);
+      cp.axes_f[d][q] = float(axis(d));
+    }
     cp.valid_octants |= (unsigned char)(1u << q);
   }
   return cp;
@@ -222,9 +239,10 @@ inline void flip_offsets(const Canonical_patch& query, const Canonical_patch& ca
   }
 }
 
-// The flip minimising sigma; ties (within `tie_tolerance`) go to the lowest index, identity first.
-inline int best_flip(const Canonical_patch& query, const Canonical_patch& candidate,
-                     double tie_tolerance = 1e-9)
+// The flip minimising the (double) sigma of flip_offsets; ties (within `tie_tolerance`) go to the
+// lowest index, identity first. This is the reference the screened best_flip() must agree with.
+inline int exact_best_flip(const Canonical_patch& query, const Canonical_patch& candidate,
+                           double tie_tolerance = 1e-9)
 {
   double sigma[8];
   flip_offsets(query, candidate, sigma);
@@ -235,6 +253,205 @@ inline int best_flip(const Canonical_patch& query, const Canonical_patch& candid
     if(sigma[f] <= smallest + tie_tolerance)
       return f;
   return 0;
+}
+
+// Portable form of screening_flip_offsets (and its definition where SSE is not available).
+inline float screening_flip_offsets_scalar(const Canonical_patch& query, const Canonical_patch& candidate,
+                                           float sigma[8])
+{
+  float row[8][8];
+  float closest = 4.f;
+  for(int q = 0; q < 8; ++q)
+  {
+    const float a0 = query.axes_f[0][q], a1 = query.axes_f[1][q], a2 = query.axes_f[2][q];
+    const bool valid_q = (query.valid_octants >> q) & 1;
+    for(int r = 0; r < 8; ++r)
+    {
+      const float dot = a0 * candidate.axes_f[0][r] + a1 * candidate.axes_f[1][r] + a2 * candidate.axes_f[2][r];
+      float x = 2.f - 2.f * std::abs(dot);
+      x = x > 0.f ? x : 0.f;
+      const bool valid = valid_q && ((candidate.valid_octants >> r) & 1);
+      closest = valid && x < closest ? x : closest;
+      row[q][r] = valid ? std::sqrt(x) : 0.f;
+    }
+  }
+  for(int f = 0; f < 8; ++f)
+  {
+    float s = 0.f;
+    for(int q = 0; q < 8; ++q)
+      s += row[q][q ^ f];
+    sigma[f] = s;
+  }
+  return closest;
+}
+
+// A bound E on |s_f - sigma_f| for the screening sigma s_f, from the smallest valid 2 - 2|a.b| of
+// the pair (see screening_flip_offsets for the derivation), or -1 when there is no useful one.
+// Two tiers of constants rather than a per-pair square root: m >= 1e-2 (axes more than ~6 degrees
+// from parallel, nearly every pair) and m >= 1e-4. With delta = 16u, m - delta >= m / 2, so each
+// term is off by at most delta / sqrt(m / 2) + 1.5u: 15 delta + 1.5u = 241.5u, resp.
+// 142 delta + 1.5u = 2273.5u; 8 terms and the sum's 8u (8 sqrt(2) + 8 term errors) give
+// E <= 2023u, resp. 18279u, rounded up to 2100u and 18400u.
+inline float screening_bound(float closest)
+{
+  constexpr float u = 1.f / float(1 << 24);
+  if(closest >= 1e-2f)
+    return 2100.f * u;
+  if(closest >= 1e-4f)
+    return 18400.f * u;
+  return -1.f;
+}
+
+#ifdef CGAL_NONLOCAL_SMOOTHING_SSE
+// valid_octants as all-ones / all-zero float lanes, octants 0-3 and 4-7 (computed, not looked up:
+// a table adds a load and a guard test to every pair).
+inline void octant_lane_masks(unsigned char mask, __m128 lanes[2])
+{
+  const __m128i bits = _mm_set1_epi32(int(mask));
+  const __m128i low = _mm_setr_epi32(1, 2, 4, 8), high = _mm_setr_epi32(16, 32, 64, 128);
+  lanes[0] = _mm_castsi128_ps(_mm_cmpeq_epi32(_mm_and_si128(bits, low), low));
+  lanes[1] = _mm_castsi128_ps(_mm_cmpeq_epi32(_mm_and_si128(bits, high), high));
+}
+
+// Lane j of the result is lane j XOR k of v.
+template <int k>
+inline __m128 xor_lanes(__m128 v)
+{
+  if(k == 0)
+    return v;
+  return _mm_shuffle_ps(v, v, k == 1 ? _MM_SHUFFLE(2, 3, 0, 1) : k == 2 ? _MM_SHUFFLE(1, 0, 3, 2) : _MM_SHUFFLE(0, 1, 2, 3));
+}
+
+// Query octant q against the 8 candidate octants (two packets of 4), added to sigma_f, f = q XOR r:
+// lane f of the low packet takes candidate octant (q & 4) | ((q ^ f) & 3), hence the half swap for
+// bit 2 of q and the lane shuffle for bits 0 and 1. Same operations, in the same order, as the
+// scalar form.
+template <int q>
+EIGEN_ALWAYS_INLINE void screen_octant(const Canonical_patch& query, const __m128 b[3][2], const __m128 valid[2],
+                          __m128 sigma[2], __m128& closest)
+{
+  if(!((query.valid_octants >> q) & 1))
+    return;
+  const __m128 sign = _mm_set1_ps(-0.f), two = _mm_set1_ps(2.f), four = _mm_set1_ps(4.f);
+  const __m128 a0 = _mm_set1_ps(query.axes_f[0][q]), a1 = _mm_set1_ps(query.axes_f[1][q]),
+               a2 = _mm_set1_ps(query.axes_f[2][q]);
+  __m128 term[2];
+  for(int h = 0; h < 2; ++h)
+  {
+    const __m128 dot = _mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, b[0][h]), _mm_mul_ps(a1, b[1][h])), _mm_mul_ps(a2, b[2][h]));
+    const __m128 x = _mm_max_ps(_mm_sub_ps(two, _mm_mul_ps(two, _mm_andnot_ps(sign, dot))), _mm_setzero_ps());
+    closest = _mm_min_ps(closest, _mm_or_ps(_mm_and_ps(valid[h], x), _mm_andnot_ps(valid[h], four)));
+    term[h] = _mm_and_ps(valid[h], _mm_sqrt_ps(x));
+  }
+  sigma[0] = _mm_add_ps(sigma[0], xor_lanes<(q & 3)>(term[(q >> 2) & 1]));
+  sigma[1] = _mm_add_ps(sigma[1], xor_lanes<(q & 3)>(term[1 - ((q >> 2) & 1)]));
+}
+
+// The screening sigma of a pair in two packets (flips 0-3, 4-7) and the smallest valid x in every
+// lane of `closest`.
+EIGEN_ALWAYS_INLINE void screen_pair(const Canonical_patch& query, const Canonical_patch& candidate,
+                                     __m128 acc[2], __m128& closest)
+{
+  __m128 valid[2];
+  octant_lane_masks(candidate.valid_octants, valid);
+  __m128 b[3][2];
+  for(int d = 0; d < 3; ++d)
+  {
+    b[d][0] = _mm_load_ps(candidate.axes_f[d]);
+    b[d][1] = _mm_load_ps(candidate.axes_f[d] + 4);
+  }
+  acc[0] = acc[1] = _mm_setzero_ps();
+  closest = _mm_set1_ps(4.f);
+  screen_octant<0>(query, b, valid, acc, closest);
+  screen_octant<1>(query, b, valid, acc, closest);
+  screen_octant<2>(query, b, valid, acc, closest);
+  screen_octant<3>(query, b, valid, acc, closest);
+  screen_octant<4>(query, b, valid, acc, closest);
+  screen_octant<5>(query, b, valid, acc, closest);
+  screen_octant<6>(query, b, valid, acc, closest);
+  screen_octant<7>(query, b, valid, acc, closest);
+  closest = _mm_min_ps(closest, _mm_shuffle_ps(closest, closest, _MM_SHUFFLE(1, 0, 3, 2)));
+  closest = _mm_min_ps(closest, _mm_shuffle_ps(closest, closest, _MM_SHUFFLE(2, 3, 0, 1)));
+}
+#endif
+
+// Float approximations s_f of the sigma_f of flip_offsets; returns the smallest 2 - 2|a.b| among the
+// valid pairs of axes (4 if none), from which screening_bound() gives E with |s_f - sigma_f| <= E
+// for every f (sigma_f as flip_offsets computes it in double).
+//
+// The bound, with u = 2^-24 the float unit roundoff and unit axes: rounding the axes to float and
+// the 3-term dot product cost at most 5.01u on a.b, so x = 2 - 2|a.b| is off by at most
+// 10.02u + 2u (the subtraction) < 16u = delta. If every valid x is >= m > 2 delta,
+// |sqrt(x~) - sqrt(x)| <= delta / sqrt(m - delta), plus u sqrt(2) for the rounding of the square root.
+// The sum of 8 terms (each <= sqrt(2) + their error) adds at most 7u times its value. The double
+// sigma is itself within 1e-14 of the exact value, covered by rounding the constants up. Nearly parallel axes
+// (m < 1e-4), where sqrt(2 - 2|a.b|) is too sensitive to its argument, get no bound.
+inline float screening_flip_offsets(const Canonical_patch& query, const Canonical_patch& candidate,
+                                    float sigma[8])
+{
+#ifdef CGAL_NONLOCAL_SMOOTHING_SSE
+  __m128 acc[2], closest;
+  screen_pair(query, candidate, acc, closest);
+  _mm_storeu_ps(sigma, acc[0]);
+  _mm_storeu_ps(sigma + 4, acc[1]);
+  return _mm_cvtss_f32(closest);
+#else
+  return screening_flip_offsets_scalar(query, candidate, sigma);
+#endif
+}
+
+// Bit f set iff the screening sigma s_f is within `margin` of the smallest s_f.
+inline unsigned screening_near_flips(const float sigma[8], float margin)
+{
+  float smallest = sigma[0];
+  for(int f = 1; f < 8; ++f)
+    smallest = (std::min)(smallest, sigma[f]);
+  const float limit = smallest + margin;
+  unsigned near = 0;
+  for(int f = 0; f < 8; ++f)
+    near |= (sigma[f] <= limit ? 1u : 0u) << f;
+  return near;
+}
+
+// Bit f set iff flip f may be the best flip of the pair according to the screening: the flips whose
+// screening sigma is within 2E + tie_tolerance of the smallest (1e-6 more covers the float rounding
+// of that limit, sigma <= 8 sqrt(2), and of the tolerance); all 8 without a bound.
+inline unsigned screened_flips(const Canonical_patch& query, const Canonical_patch& candidate, double tie_tolerance)
+{
+#ifdef CGAL_NONLOCAL_SMOOTHING_SSE
+  __m128 acc[2], closest;
+  screen_pair(query, candidate, acc, closest);
+  const float bound = screening_bound(_mm_cvtss_f32(closest));
+  if(bound < 0.f)
+    return 0xffu;
+  __m128 smallest = _mm_min_ps(acc[0], acc[1]);
+  smallest = _mm_min_ps(smallest, _mm_shuffle_ps(smallest, smallest, _MM_SHUFFLE(1, 0, 3, 2)));
+  smallest = _mm_min_ps(smallest, _mm_shuffle_ps(smallest, smallest, _MM_SHUFFLE(2, 3, 0, 1)));
+  const __m128 limit = _mm_add_ps(smallest, _mm_set1_ps(2.f * bound + float(tie_tolerance) + 1e-6f));
+  return unsigned(_mm_movemask_ps(_mm_cmple_ps(acc[0], limit))) |
+         (unsigned(_mm_movemask_ps(_mm_cmple_ps(acc[1], limit))) << 4);
+#else
+  float sigma[8];
+  const float bound = screening_bound(screening_flip_offsets_scalar(query, candidate, sigma));
+  if(bound < 0.f)
+    return 0xffu;
+  return screening_near_flips(sigma, 2.f * bound + float(tie_tolerance) + 1e-6f);
+#endif
+}
+
+// The flip minimising sigma; ties (within `tie_tolerance`) go to the lowest index, identity first.
+// Equal to exact_best_flip(): the float screening decides only when its best flip g beats every
+// other by more than twice its error bound E plus the tolerance (then sigma_f >= s_f - E >
+// s_g + E + tol >= sigma_g + tol for every f != g: g is the double test's answer); otherwise (near
+// ties, nearly parallel axes) the double test decides. On the speed protocol the screening decides
+// nearly every pair, at a fraction of the cost of the double test.
+inline int best_flip(const Canonical_patch& query, const Canonical_patch& candidate,
+                     double tie_tolerance = 1e-9)
+{
+  const unsigned near = screened_flips(query, candidate, tie_tolerance);
+  if(near != 0 && (near & (near - 1)) == 0) // exactly one candidate flip
+    return ((near & 0xf0u) ? 4 : 0) | ((near & 0xccu) ? 2 : 0) | ((near & 0xaau) ? 1 : 0);
+  return exact_best_flip(query, candidate, tie_tolerance);
 }
 
 } // namespace internal
