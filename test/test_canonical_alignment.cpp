@@ -195,7 +195,7 @@ int main()
       for(double tolerance : { 1e-9, 0.05 })
       {
         NL_CHECK(NL::best_flip(ca, cb, tolerance) == NL::exact_best_flip(ca, cb, tolerance));
-        const unsigned near = NL::screened_flips(ca, cb, tolerance);
+        const unsigned near = NL::screened_flips(NL::Screening_query(ca), cb, tolerance);
         screened += (near & (near - 1)) == 0 ? 1 : 0;
         ++total;
       }

@@ -260,7 +260,7 @@ inline float screening_flip_offsets_scalar(const Canonical_patch& query, const C
                                            float sigma[8])
 {
   float row[8][8];
-  float closest = 4.f;
+  float widest = 0.f; // largest valid |a.b|
   for(int q = 0; q < 8; ++q)
   {
     const float a0 = query.axes_f[0][q], a1 = query.axes_f[1][q], a2 = query.axes_f[2][q];
@@ -268,10 +268,11 @@ inline float screening_flip_offsets_scalar(const Canonical_patch& query, const C
     for(int r = 0; r < 8; ++r)
     {
       const float dot = a0 * candidate.axes_f[0][r] + a1 * candidate.axes_f[1][r] + a2 * candidate.axes_f[2][r];
-      float x = 2.f - 2.f * std::abs(dot);
+      const float abs_dot = std::abs(dot);
+      float x = 2.f - 2.f * abs_dot;
       x = x > 0.f ? x : 0.f;
       const bool valid = valid_q && ((candidate.valid_octants >> r) & 1);
-      closest = valid && x < closest ? x : closest;
+      widest = valid && abs_dot > widest ? abs_dot : widest;
       row[q][r] = valid ? std::sqrt(x) : 0.f;
     }
   }
@@ -282,7 +283,7 @@ inline float screening_flip_offsets_scalar(const Canonical_patch& query, const C
       s += row[q][q ^ f];
     sigma[f] = s;
   }
-  return closest;
+  return 2.f - 2.f * widest;
 }
 
 // A bound E on |s_f - sigma_f| for the screening sigma s_f, from the smallest valid 2 - 2|a.b| of
@@ -313,6 +314,27 @@ inline void octant_lane_masks(unsigned char mask, __m128 lanes[2])
   lanes[1] = _mm_castsi128_ps(_mm_cmpeq_epi32(_mm_and_si128(bits, high), high));
 }
 
+#endif
+
+// The query side of the screening, prepared once for all the candidates of a query: with SSE its
+// axes broadcast to packets, which each pair then reads from memory instead of shuffling them again.
+struct Screening_query
+{
+  explicit Screening_query(const Canonical_patch& p) : patch(&p)
+  {
+#ifdef CGAL_NONLOCAL_SMOOTHING_SSE
+    for(int q = 0; q < 8; ++q)
+      for(int d = 0; d < 3; ++d)
+        a[q][d] = _mm_set1_ps(p.axes_f[d][q]);
+#endif
+  }
+  const Canonical_patch* patch;
+#ifdef CGAL_NONLOCAL_SMOOTHING_SSE
+  __m128 a[8][3];
+#endif
+};
+
+#ifdef CGAL_NONLOCAL_SMOOTHING_SSE
 // Lane j of the result is lane j XOR k of v.
 template <int k>
 inline __m128 xor_lanes(__m128 v)
@@ -327,30 +349,31 @@ inline __m128 xor_lanes(__m128 v)
 // bit 2 of q and the lane shuffle for bits 0 and 1. Same operations, in the same order, as the
 // scalar form.
 template <int q>
-EIGEN_ALWAYS_INLINE void screen_octant(const Canonical_patch& query, const __m128 b[3][2], const __m128 valid[2],
-                          __m128 sigma[2], __m128& closest)
+EIGEN_ALWAYS_INLINE void screen_octant(const Screening_query& query, const __m128 b[3][2], const __m128 valid[2],
+                                       __m128 sigma[2], __m128& widest)
 {
-  if(!((query.valid_octants >> q) & 1))
+  if(!((query.patch->valid_octants >> q) & 1))
     return;
-  const __m128 sign = _mm_set1_ps(-0.f), two = _mm_set1_ps(2.f), four = _mm_set1_ps(4.f);
-  const __m128 a0 = _mm_set1_ps(query.axes_f[0][q]), a1 = _mm_set1_ps(query.axes_f[1][q]),
-               a2 = _mm_set1_ps(query.axes_f[2][q]);
+  const __m128 sign = _mm_set1_ps(-0.f), two = _mm_set1_ps(2.f);
+  const __m128 a0 = query.a[q][0], a1 = query.a[q][1], a2 = query.a[q][2];
   __m128 term[2];
   for(int h = 0; h < 2; ++h)
   {
     const __m128 dot = _mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, b[0][h]), _mm_mul_ps(a1, b[1][h])), _mm_mul_ps(a2, b[2][h]));
-    const __m128 x = _mm_max_ps(_mm_sub_ps(two, _mm_mul_ps(two, _mm_andnot_ps(sign, dot))), _mm_setzero_ps());
-    closest = _mm_min_ps(closest, _mm_or_ps(_mm_and_ps(valid[h], x), _mm_andnot_ps(valid[h], four)));
+    const __m128 abs_dot = _mm_andnot_ps(sign, dot);
+    const __m128 x = _mm_max_ps(_mm_sub_ps(two, _mm_mul_ps(two, abs_dot)), _mm_setzero_ps());
+    widest = _mm_max_ps(widest, _mm_and_ps(valid[h], abs_dot));
     term[h] = _mm_and_ps(valid[h], _mm_sqrt_ps(x));
   }
   sigma[0] = _mm_add_ps(sigma[0], xor_lanes<(q & 3)>(term[(q >> 2) & 1]));
   sigma[1] = _mm_add_ps(sigma[1], xor_lanes<(q & 3)>(term[1 - ((q >> 2) & 1)]));
 }
 
-// The screening sigma of a pair in two packets (flips 0-3, 4-7) and the smallest valid x in every
-// lane of `closest`.
-EIGEN_ALWAYS_INLINE void screen_pair(const Canonical_patch& query, const Canonical_patch& candidate,
-                                     __m128 acc[2], __m128& closest)
+// The screening sigma of a pair in two packets (flips 0-3, 4-7); returns the smallest valid x.
+// Rounding is monotone, so the smallest x is 2 - 2 (the largest valid |a.b|), which costs fewer
+// operations per octant than a masked minimum of x.
+EIGEN_ALWAYS_INLINE float screen_pair(const Screening_query& query, const Canonical_patch& candidate,
+                                      __m128 acc[2])
 {
   __m128 valid[2];
   octant_lane_masks(candidate.valid_octants, valid);
@@ -361,7 +384,7 @@ EIGEN_ALWAYS_INLINE void screen_pair(const Canonical_patch& query, const Canonic
     b[d][1] = _mm_load_ps(candidate.axes_f[d] + 4);
   }
   acc[0] = acc[1] = _mm_setzero_ps();
-  closest = _mm_set1_ps(4.f);
+  __m128 closest = _mm_setzero_ps(); // the largest valid |a.b| until the end
   screen_octant<0>(query, b, valid, acc, closest);
   screen_octant<1>(query, b, valid, acc, closest);
   screen_octant<2>(query, b, valid, acc, closest);
@@ -370,13 +393,14 @@ EIGEN_ALWAYS_INLINE void screen_pair(const Canonical_patch& query, const Canonic
   screen_octant<5>(query, b, valid, acc, closest);
   screen_octant<6>(query, b, valid, acc, closest);
   screen_octant<7>(query, b, valid, acc, closest);
-  closest = _mm_min_ps(closest, _mm_shuffle_ps(closest, closest, _MM_SHUFFLE(1, 0, 3, 2)));
-  closest = _mm_min_ps(closest, _mm_shuffle_ps(closest, closest, _MM_SHUFFLE(2, 3, 0, 1)));
+  closest = _mm_max_ps(closest, _mm_shuffle_ps(closest, closest, _MM_SHUFFLE(1, 0, 3, 2)));
+  closest = _mm_max_ps(closest, _mm_shuffle_ps(closest, closest, _MM_SHUFFLE(2, 3, 0, 1)));
+  return 2.f - 2.f * _mm_cvtss_f32(closest);
 }
 #endif
 
 // Float approximations s_f of the sigma_f of flip_offsets; returns the smallest 2 - 2|a.b| among the
-// valid pairs of axes (4 if none), from which screening_bound() gives E with |s_f - sigma_f| <= E
+// valid pairs of axes (2 if none), from which screening_bound() gives E with |s_f - sigma_f| <= E
 // for every f (sigma_f as flip_offsets computes it in double).
 //
 // The bound, with u = 2^-24 the float unit roundoff and unit axes: rounding the axes to float and
@@ -390,11 +414,11 @@ inline float screening_flip_offsets(const Canonical_patch& query, const Canonica
                                     float sigma[8])
 {
 #ifdef CGAL_NONLOCAL_SMOOTHING_SSE
-  __m128 acc[2], closest;
-  screen_pair(query, candidate, acc, closest);
+  __m128 acc[2];
+  const float closest = screen_pair(Screening_query(query), candidate, acc);
   _mm_storeu_ps(sigma, acc[0]);
   _mm_storeu_ps(sigma + 4, acc[1]);
-  return _mm_cvtss_f32(closest);
+  return closest;
 #else
   return screening_flip_offsets_scalar(query, candidate, sigma);
 #endif
@@ -416,12 +440,11 @@ inline unsigned screening_near_flips(const float sigma[8], float margin)
 // Bit f set iff flip f may be the best flip of the pair according to the screening: the flips whose
 // screening sigma is within 2E + tie_tolerance of the smallest (1e-6 more covers the float rounding
 // of that limit, sigma <= 8 sqrt(2), and of the tolerance); all 8 without a bound.
-inline unsigned screened_flips(const Canonical_patch& query, const Canonical_patch& candidate, double tie_tolerance)
+inline unsigned screened_flips(const Screening_query& query, const Canonical_patch& candidate, double tie_tolerance)
 {
 #ifdef CGAL_NONLOCAL_SMOOTHING_SSE
-  __m128 acc[2], closest;
-  screen_pair(query, candidate, acc, closest);
-  const float bound = screening_bound(_mm_cvtss_f32(closest));
+  __m128 acc[2];
+  const float bound = screening_bound(screen_pair(query, candidate, acc));
   if(bound < 0.f)
     return 0xffu;
   __m128 smallest = _mm_min_ps(acc[0], acc[1]);
@@ -432,7 +455,7 @@ inline unsigned screened_flips(const Canonical_patch& query, const Canonical_pat
          (unsigned(_mm_movemask_ps(_mm_cmple_ps(acc[1], limit))) << 4);
 #else
   float sigma[8];
-  const float bound = screening_bound(screening_flip_offsets_scalar(query, candidate, sigma));
+  const float bound = screening_bound(screening_flip_offsets_scalar(*query.patch, candidate, sigma));
   if(bound < 0.f)
     return 0xffu;
   return screening_near_flips(sigma, 2.f * bound + float(tie_tolerance) + 1e-6f);
@@ -445,13 +468,19 @@ inline unsigned screened_flips(const Canonical_patch& query, const Canonical_pat
 // s_g + E + tol >= sigma_g + tol for every f != g: g is the double test's answer); otherwise (near
 // ties, nearly parallel axes) the double test decides. On the speed protocol the screening decides
 // nearly every pair, at a fraction of the cost of the double test.
-inline int best_flip(const Canonical_patch& query, const Canonical_patch& candidate,
+inline int best_flip(const Screening_query& query, const Canonical_patch& candidate,
                      double tie_tolerance = 1e-9)
 {
   const unsigned near = screened_flips(query, candidate, tie_tolerance);
   if(near != 0 && (near & (near - 1)) == 0) // exactly one candidate flip
     return ((near & 0xf0u) ? 4 : 0) | ((near & 0xccu) ? 2 : 0) | ((near & 0xaau) ? 1 : 0);
-  return exact_best_flip(query, candidate, tie_tolerance);
+  return exact_best_flip(*query.patch, candidate, tie_tolerance);
+}
+
+inline int best_flip(const Canonical_patch& query, const Canonical_patch& candidate,
+                     double tie_tolerance = 1e-9)
+{
+  return best_flip(Screening_query(query), candidate, tie_tolerance);
 }
 
 } // namespace internal

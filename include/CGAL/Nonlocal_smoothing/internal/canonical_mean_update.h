@@ -25,9 +25,10 @@ inline Eigen::Vector3d canonical_mean_update(Index query_position, const std::ve
                                              const std::vector<Canonical_patch>& canonical)
 {
   const Canonical_patch& query = canonical[query_position];
+  const Screening_query screening(query);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for(Index j : similar)
-    sum += apply_flip(best_flip(query, canonical[j]), canonical[j].centre);
+    sum += apply_flip(best_flip(screening, canonical[j]), canonical[j].centre);
   return query.mean + query.frame.transpose() * (sum / double(similar.size()));
 }
 

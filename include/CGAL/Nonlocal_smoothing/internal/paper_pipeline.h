@@ -56,7 +56,6 @@ bool paper_pipeline(std::vector<Eigen::Vector3d>& positions, const Paper_setting
 {
   using CGAL::Nonlocal_smoothing::Iteration_scheme;
   const std::size_t n = positions.size();
-  const std::vector<Index> ids = iota_indices(n);
   auto advance = [&progress]() { return progress.advance(); };
 
   std::vector<Rpca_descriptor> descriptors; // the search refers to them: they live as long as it
@@ -89,7 +88,10 @@ bool paper_pipeline(std::vector<Eigen::Vector3d>& positions, const Paper_setting
     if(progress.stopped())
       return false;
 
-    CGAL::for_each<ConcurrencyTag>(ids, [&](Index i) -> bool
+    // Points in search order: consecutive queries have similar descriptors, hence largely the same
+    // similar patches, which stay in cache from one query to the next (each point's result does not
+    // depend on the order).
+    CGAL::for_each<ConcurrencyTag>(search->order(), [&](Index i) -> bool
     {
       if(!progress.advance())
         return false;
