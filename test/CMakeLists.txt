@@ -13,6 +13,12 @@ nonlocal_add_test(test_rpca_traits)
 nonlocal_add_test(test_patches)
 nonlocal_add_test(test_similar_patch_search)
 nonlocal_add_test(test_canonical_alignment)
+# The same checks on the portable (non-SIMD) form of the flip screening.
+add_executable(test_canonical_alignment_portable test_canonical_alignment.cpp)
+target_link_libraries(test_canonical_alignment_portable PRIVATE CGAL_nonlocal_smoothing)
+target_include_directories(test_canonical_alignment_portable PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_canonical_alignment_portable PRIVATE CGAL_NONLOCAL_SMOOTHING_NO_SIMD)
+add_test(NAME test_canonical_alignment_portable COMMAND test_canonical_alignment_portable)
 nonlocal_add_test(test_canonical_mean_update)
 # Stages of the improved (default) variant: oriented frames, height rings, noise level, update.
 nonlocal_add_test(test_oriented_frames)

@@ -13,8 +13,10 @@
 #include <cmath>
 #include <vector>
 
-// SSE2 (any x86-64 compiler) for the float screening of best_flip; a portable form otherwise.
-#if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
+// SSE2 (any x86-64 compiler) for the float screening of best_flip; a portable form otherwise, or
+// when CGAL_NONLOCAL_SMOOTHING_NO_SIMD is defined (the tests build both).
+#if !defined(CGAL_NONLOCAL_SMOOTHING_NO_SIMD) && \
+    (defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2))
 #define CGAL_NONLOCAL_SMOOTHING_SSE
 #include <emmintrin.h>
 #endif
