@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace NL = CGAL::Nonlocal_smoothing::internal;
@@ -133,6 +134,16 @@ int main()
         NL_CHECK(std::isfinite(d.axes[c][q]));
     const int f = NL::best_flip(d, cp);
     NL_CHECK(f >= 0 && f < 8);
+  }
+  // A NaN axis (impossible from finite points) leaves the choice to the double test.
+  {
+    NL::Canonical_patch broken = cp;
+    broken.axes_f[1][3] = std::numeric_limits<float>::quiet_NaN();
+    broken.valid_octants |= 8;
+    const NL::Canonical_patch other = canonical(random_patch(rng, 90));
+    NL_CHECK(NL::screened_flips(NL::Screening_query(other), cp, 1e-9) != 0xffu);
+    NL_CHECK(NL::screened_flips(NL::Screening_query(broken), other, 1e-9) == 0xffu);
+    NL_CHECK(NL::screened_flips(NL::Screening_query(other), broken, 1e-9) == 0xffu);
   }
   // All octants empty on one side: every flip ties at 0 and the identity wins.
   NL_CHECK(NL::best_flip(canonical(zero), canonical(zero)) == 0);

@@ -272,7 +272,7 @@ inline float screening_flip_offsets_scalar(const Canonical_patch& query, const C
       const float dot = a0 * candidate.axes_f[0][r] + a1 * candidate.axes_f[1][r] + a2 * candidate.axes_f[2][r];
       const float abs_dot = std::abs(dot);
       float x = 2.f - 2.f * abs_dot;
-      x = x > 0.f ? x : 0.f;
+      x = x < 0.f ? 0.f : x; // a NaN stays NaN, as in the SSE form
       const bool valid = valid_q && ((candidate.valid_octants >> r) & 1);
       widest = valid && abs_dot > widest ? abs_dot : widest;
       row[q][r] = valid ? std::sqrt(x) : 0.f;
@@ -363,7 +363,8 @@ EIGEN_ALWAYS_INLINE void screen_octant(const Screening_query& query, const __m12
   {
     const __m128 dot = _mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, b[0][h]), _mm_mul_ps(a1, b[1][h])), _mm_mul_ps(a2, b[2][h]));
     const __m128 abs_dot = _mm_andnot_ps(sign, dot);
-    const __m128 x = _mm_max_ps(_mm_sub_ps(two, _mm_mul_ps(two, abs_dot)), _mm_setzero_ps());
+    // max returns its second operand when one is NaN: a NaN x stays NaN (see screened_flips).
+    const __m128 x = _mm_max_ps(_mm_setzero_ps(), _mm_sub_ps(two, _mm_mul_ps(two, abs_dot)));
     widest = _mm_max_ps(widest, _mm_and_ps(valid[h], abs_dot));
     term[h] = _mm_and_ps(valid[h], _mm_sqrt_ps(x));
   }
@@ -447,7 +448,8 @@ inline unsigned screened_flips(const Screening_query& query, const Canonical_pat
 #ifdef CGAL_NONLOCAL_SMOOTHING_SSE
   __m128 acc[2];
   const float bound = screening_bound(screen_pair(query, candidate, acc));
-  if(bound < 0.f)
+  // A NaN sigma (impossible with finite axes) would drop out of the comparisons unnoticed.
+  if(bound < 0.f || _mm_movemask_ps(_mm_cmpunord_ps(acc[0], acc[1])) != 0)
     return 0xffu;
   __m128 smallest = _mm_min_ps(acc[0], acc[1]);
   smallest = _mm_min_ps(smallest, _mm_shuffle_ps(smallest, smallest, _MM_SHUFFLE(1, 0, 3, 2)));
@@ -458,7 +460,10 @@ inline unsigned screened_flips(const Screening_query& query, const Canonical_pat
 #else
   float sigma[8];
   const float bound = screening_bound(screening_flip_offsets_scalar(*query.patch, candidate, sigma));
-  if(bound < 0.f)
+  bool finite = true;
+  for(int f = 0; f < 8; ++f)
+    finite = finite && !std::isnan(sigma[f]);
+  if(bound < 0.f || !finite)
     return 0xffu;
   return screening_near_flips(sigma, 2.f * bound + float(tie_tolerance) + 1e-6f);
 #endif
