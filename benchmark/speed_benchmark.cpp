@@ -79,6 +79,17 @@ const char* usage =
   "The algorithm's options are the nonlocal_smooth tool's, with two defaults of this\n"
   "benchmark: K = 100 and one iteration (--default-call: the library's own defaults).\n";
 
+// `csv` opened for appending one line, with the header line first if the file is new.
+std::ofstream open_csv(const std::string& csv)
+{
+  const bool fresh = !std::filesystem::exists(csv);
+  std::ofstream out(csv, std::ios::app);
+  if(fresh)
+    out << "model,variant,n,K,theta,cap,window,scheme,iters,tag,seconds,peak_rss_mb,rss_before_mb,mean_similar,"
+           "max_similar,t_neighbors,t_descriptors,t_frames,t_search_index,t_update\n";
+  return out;
+}
+
 // The peer of the scan targets, timed like the smoother: one call on the same cloud.
 int run_jet(const std::string& model, std::size_t n, std::vector<NS::Point_3>& points, unsigned int k,
             const NS::Smoothing_options& o, double rss_before, const std::string& csv)
@@ -99,11 +110,7 @@ int run_jet(const std::string& model, std::size_t n, std::vector<NS::Point_3>& p
             << " MiB (before the call " << rss_before << " MiB)\n";
   if(!csv.empty())
   {
-    const bool fresh = !std::filesystem::exists(csv);
-    std::ofstream out(csv, std::ios::app);
-    if(fresh)
-      out << "model,variant,n,K,theta,cap,window,scheme,iters,tag,seconds,peak_rss_mb,rss_before_mb,mean_similar,"
-             "max_similar,t_neighbors,t_descriptors,t_frames,t_search_index,t_update\n";
+    std::ofstream out = open_csv(csv);
     out << std::setprecision(6) << std::defaultfloat << model_name(model) << ",jet," << n << ',' << k << ",0,0,0,0,1,"
         << tag << ',' << seconds << ',' << peak << ',' << rss_before << ",0,0,0,0,0,0,0\n";
   }
@@ -198,11 +205,7 @@ int main(int argc, char** argv)
     }
     if(!csv.empty())
     {
-      const bool fresh = !std::filesystem::exists(csv);
-      std::ofstream out(csv, std::ios::app);
-      if(fresh)
-        out << "model,variant,n,K,theta,cap,window,scheme,iters,tag,seconds,peak_rss_mb,rss_before_mb,mean_similar,"
-               "max_similar,t_neighbors,t_descriptors,t_frames,t_search_index,t_update\n";
+      std::ofstream out = open_csv(csv);
       const auto& it0 = stats.iterations.front();
       double t[5] = {0, 0, 0, 0, 0};
       for(const auto& it : stats.iterations)

@@ -26,16 +26,15 @@ struct No_progress
   bool operator()() const { return true; }
 };
 
-// `f(i)` for every point index i in [0, n), through `CGAL::for_each<ConcurrencyTag>`, with one unit
-// of progress per point: `advance()` (thread-safe with `Parallel_tag`) is called before each point,
-// and a false ends the stage: the sequential loop stops there, each parallel block at its next point.
-// Returns false if the stage was stopped. The indices are counted, not stored (4 bytes per point
-// saved in every stage).
-template <typename ConcurrencyTag, typename Advance, typename Function>
-bool for_each_point(std::size_t n, Advance& advance, const Function& f)
+// `f(i)` for every point index i of `indices` (a range of Index), through
+// `CGAL::for_each<ConcurrencyTag>`, with one unit of progress per point: `advance()` (thread-safe
+// with `Parallel_tag`) is called before each point, and a false ends the stage: the sequential loop
+// stops there, each parallel block at its next point. Returns false if the stage was stopped.
+template <typename ConcurrencyTag, typename Range, typename Advance, typename Function>
+bool for_each_index(const Range& indices, Advance& advance, const Function& f)
 {
   std::atomic<bool> stopped(false);
-  CGAL::for_each<ConcurrencyTag>(boost::counting_range(Index(0), Index(n)), [&](Index i) -> bool
+  CGAL::for_each<ConcurrencyTag>(indices, [&](Index i) -> bool
   {
     if(!advance())
     {
@@ -48,6 +47,13 @@ bool for_each_point(std::size_t n, Advance& advance, const Function& f)
   return !stopped;
 }
 
+// The same over 0, ..., n-1, counted rather than stored (4 bytes per point saved in every stage).
+template <typename ConcurrencyTag, typename Advance, typename Function>
+bool for_each_point(std::size_t n, Advance& advance, const Function& f)
+{
+  return for_each_index<ConcurrencyTag>(boost::counting_range(Index(0), Index(n)), advance, f);
+}
+
 // The same over the indices of `order` when it is not empty (a visit order: the result must not
 // depend on it, only the speed), over 0, ..., n-1 otherwise.
 template <typename ConcurrencyTag, typename Advance, typename Function>
@@ -56,18 +62,7 @@ bool for_each_point(std::size_t n, const std::vector<Index>& order, Advance& adv
   if(order.empty())
     return for_each_point<ConcurrencyTag>(n, advance, f);
   CGAL_precondition(order.size() == n);
-  std::atomic<bool> stopped(false);
-  CGAL::for_each<ConcurrencyTag>(order, [&](Index i) -> bool
-  {
-    if(!advance())
-    {
-      stopped = true;
-      return false;
-    }
-    f(i);
-    return true;
-  });
-  return !stopped;
+  return for_each_index<ConcurrencyTag>(order, advance, f);
 }
 
 } // namespace internal
