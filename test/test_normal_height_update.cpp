@@ -50,6 +50,19 @@ int main()
   NL_CHECK((r.position - expected).norm() < 1e-14);
   NL_CHECK_NEAR(r.effective_peers, sw * sw / sw2, 1e-12);
 
+  // Peers so unlike the point that their weights' squares underflow (about 1e-162 and 1e-170):
+  // no correction and no effective peer, not 0 / 0 (a NaN count) or an unshrunk mean.
+  for(double far : {94.6, 97.})
+  {
+    std::vector<NL::Height_ring_descriptor> unlike = desc;
+    for(std::size_t j = 2; j < 5; ++j)
+      unlike[j][0] = far;
+    const NL::Normal_height_result t = NL::normal_height_update(0, p, window.data(), window.data() + 5, patch.data(),
+                                                                patch.data() + 2, frames, fits, unlike, par, scratch);
+    NL_CHECK(t.effective_peers == 0.);
+    NL_CHECK((t.position - (p[0] + (a[0] - c[0]) * frames[0].normal)).norm() < 1e-15);
+  }
+
   // Sheet weights on the peers: peer j lies at height 0.3 j over point 0's plane; point 0's fitted
   // quadric is the constant 0.6 (coefficients in the frame's tangent coordinates), so peer j's
   // height over the fitted sheet is 0.3 j - 0.6 and its weight gets exp(-(0.3 j - 0.6)^2 / (2 tau^2)).

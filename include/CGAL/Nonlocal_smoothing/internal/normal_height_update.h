@@ -132,7 +132,9 @@ normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
   }
   double correction = 0.;
   Normal_height_result result;
-  if(sw > 0.)
+  // Weights whose squares underflow (every peer extremely unlike the point) give no usable
+  // spread: no correction, no effective peer (rather than 0 / 0).
+  if(sw > 0. && sw2 > 0. && sw * sw > 0.)
   {
     const double m = swr / sw;
     const double var = param.residual_spread * param.residual_spread * sw2 / (sw * sw);
