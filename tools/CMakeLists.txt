@@ -16,7 +16,8 @@ add_executable(nonlocal_smooth
   src/nonlocal_smooth.cpp
   src/smooth.cpp
   src/smooth_sequential.cpp
-  src/smooth_parallel.cpp)
+  src/smooth_parallel.cpp
+  src/tiled_run.cpp)
 target_link_libraries(nonlocal_smooth PRIVATE nonlocal_smooth_cli CGAL_nonlocal_smoothing nonlocal_support)
 install(TARGETS nonlocal_smooth RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -9,6 +9,7 @@
 #include "point_set_io.h"
 #include "progress.h"
 #include "smooth.h"
+#include "tiled_run.h"
 
 #include <chrono>
 #include <csignal>
@@ -163,6 +164,70 @@ void print_summary(std::ostream& os, const T::Options& o, const NL::Statistics& 
   os << std::flush;
 }
 
+void print_tiled_summary(std::ostream& os, const T::Options& o, const T::Tiled_run_report& r, double total_seconds)
+{
+  const NL::Statistics& st = r.stats;
+  os << std::setprecision(4);
+  os << "nonlocal_smooth: " << o.input << " -> " << o.output << " (in tiles)\n"
+     << "  points                 " << st.number_of_points << "\n"
+     << "  parameters             K = " << st.number_of_neighbors << ", peer window = " << st.peer_window_size
+     << ", iterations = " << st.iterations_done << ", variant = improved\n"
+     << "  tiles                  " << st.number_of_tiles << " of at most " << r.tile_points
+     << " points, halo " << r.halo << " (input units), largest tile with its halo " << r.largest_tile
+     << " points, " << st.points_in_halos << " halo points in all\n"
+     << std::fixed << std::setprecision(3) << "  time (s)               total " << total_seconds << "\n"
+     << std::defaultfloat << std::setprecision(4) << "  mean displacement      " << st.mean_displacement
+     << " (input units)\n" << std::flush;
+}
+
+// Clouds larger than memory: PLY to PLY in tiles, streamed.
+int run_in_tiles(const T::Options& o, std::chrono::steady_clock::time_point start)
+{
+  if(*T::format_from_path(o.input) != T::File_format::PLY || *T::format_from_path(o.output) != T::File_format::PLY)
+    throw T::Usage_error(std::string(o.tile_points ? "--tile-points" : "--max-memory") +
+                         ": INPUT and OUTPUT must be PLY files");
+  T::Progress_reporter progress(std::cerr, !o.quiet, T::Progress_reporter::is_terminal(2));
+  const bool test_interrupt = std::getenv("NONLOCAL_SMOOTH_TEST_INTERRUPT") != nullptr;
+  std::function<bool(double)> callback = [&](double f) {
+    if(test_interrupt && !T::interrupt_requested())
+      std::raise(SIGINT);
+    progress.update(f);
+    return !T::interrupt_requested();
+  };
+  std::optional<bool> binary;
+  if(o.ply_encoding != T::Ply_encoding::FOLLOW_INPUT)
+    binary = o.ply_encoding == T::Ply_encoding::BINARY;
+  std::string write_path = o.output;
+  if(char* resolved = ::realpath(o.output.c_str(), nullptr))
+  {
+    write_path = resolved;
+    std::free(resolved);
+  }
+  T::Tiled_run_report report;
+  try
+  {
+    report = T::smooth_ply_in_tiles(o.input, write_path, o.smoothing, T::Tile_request{o.tile_points, o.max_memory_bytes},
+                                    binary, progress, callback, [] { return T::interrupt_requested(); });
+  }
+  catch(const std::invalid_argument& e)
+  {
+    progress.abandon();
+    throw Runtime_error(e.what());
+  }
+  catch(const T::Write_cancelled&)
+  {
+    progress.end(false);
+    throw Interrupted();
+  }
+  if(report.stats.interrupted || T::interrupt_requested())
+    throw Interrupted();
+  if(!report.dropped.empty())
+    warn(o, "not kept from the input (a run in tiles writes x, y, z only): " + join(report.dropped));
+  if(!o.quiet)
+    print_tiled_summary(std::cout, o, report, seconds_since(start));
+  return 0;
+}
+
 int run(const std::vector<std::string>& args)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -179,6 +244,8 @@ int run(const std::vector<std::string>& args)
   }
   check_paths(o);
   T::install_interrupt_handler();
+  if(o.tile_points || o.max_memory_bytes)
+    return run_in_tiles(o, start);
 
   T::Progress_reporter progress(std::cerr, !o.quiet, T::Progress_reporter::is_terminal(2));
 

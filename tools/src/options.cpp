@@ -33,6 +33,19 @@ po::options_description output_options()
   return d;
 }
 
+// A run in tiles, for clouds larger than memory.
+po::options_description tile_options()
+{
+  po::options_description d("Clouds larger than memory (PLY input and output, improved variant)");
+  d.add_options()
+    ("tile-points", po::value<std::string>()->value_name("N"),
+     "smooth in spatial tiles of at most N points, each read with a halo as wide as the filter's "
+     "reach, streaming the input and the output (x, y, z only are written)")
+    ("max-memory", po::value<std::string>()->value_name("MIB"),
+     "smooth in tiles small enough that the tool's memory stays under MIB mebibytes");
+  return d;
+}
+
 const po::options_description& all_options()
 {
   static const po::options_description all = [] {
@@ -41,6 +54,7 @@ const po::options_description& all_options()
       .add(S::improved_variant_options())
       .add(S::paper_variant_options())
       .add(S::execution_options())
+      .add(tile_options())
       .add(output_options());
     return d;
   }();
@@ -108,6 +122,10 @@ Options parse_options(const std::vector<std::string>& args)
         throw Usage_error("--binary and --ascii exclude each other");
       o.ply_encoding = e;
     }
+    else if(option.name == "tile-points")
+      o.tile_points = std::size_t(S::parse_unsigned(option.written, option.value, 2, std::uint64_t(1) << 32));
+    else if(option.name == "max-memory")
+      o.max_memory_bytes = std::uint64_t(S::parse_unsigned(option.written, option.value, 1, std::uint64_t(1) << 30)) << 20;
     else if(option.name == "force")
       o.force = true;
     else if(option.name == "in-place")
@@ -123,6 +141,11 @@ Options parse_options(const std::vector<std::string>& args)
   if(o.help || o.version)
     return o;
   S::check_smoothing_options(o.smoothing);
+  if(o.tile_points && o.max_memory_bytes)
+    throw Usage_error("--tile-points and --max-memory exclude each other");
+  if((o.tile_points || o.max_memory_bytes) && o.smoothing.chosen_variant() == CGAL::Nonlocal_smoothing::Variant::PAPER)
+    throw Usage_error(std::string(o.tile_points ? "--tile-points" : "--max-memory") +
+                      ": the paper's variant searches similar patches over the whole cloud and cannot run in tiles");
   if(o.in_place && o.force)
     throw Usage_error("--in-place and --force exclude each other");
 

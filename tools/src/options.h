@@ -6,6 +6,8 @@
 
 #include <CGAL/Nonlocal_smoothing/support/smoothing_options.h>
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,10 @@ struct Options
 
   // The algorithm's parameters and how to run it, shared with the benchmark programs.
   CGAL::Nonlocal_smoothing::support::Smoothing_options smoothing;
+
+  // A run in tiles (PLY to PLY, streamed): core points per tile, or a memory budget in bytes.
+  std::optional<std::size_t> tile_points;
+  std::optional<std::uint64_t> max_memory_bytes;
 
   Ply_encoding ply_encoding = Ply_encoding::FOLLOW_INPUT;
   bool in_place = false;

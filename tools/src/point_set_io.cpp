@@ -6,10 +6,12 @@
 
 #include <CGAL/IO/OFF/File_scanner_OFF.h>
 #include <CGAL/IO/PLY.h>
+#include <CGAL/IO/read_ply_points.h>
 #include <CGAL/Point_set_3/IO/OFF.h>
 #include <CGAL/Point_set_3/IO/PLY.h>
 #include <CGAL/Point_set_3/IO/XYZ.h>
 
+#include <boost/function_output_iterator.hpp>
 #include <boost/iostreams/filter/newline.hpp>
 #include <boost/iostreams/filtering_stream.hpp>
 
@@ -32,6 +34,14 @@
 
 namespace nonlocal_smooth_tool {
 namespace {
+
+// The output iterator's function of Ply_point_stream::for_each_point(): a named type, so that CGAL's
+// reader can be told the type of the values it receives (below).
+struct Point_visitor
+{
+  std::function<void(const Point_3&)> f;
+  void operator()(const Point_3& p) const { f(p); }
+};
 
 using Index = Point_set::Index;
 
@@ -438,9 +448,8 @@ bool write_point_set_stream(std::ostream& os, const Point_set& points, File_form
   return ok && bool(os);
 }
 
-void write_point_set_file_atomically(const std::string& link_path, const Point_set& points, File_format format,
-                                     bool ply_binary, const std::string& ply_comments,
-                                     const std::function<bool()>& cancelled)
+void write_file_atomically(const std::string& link_path, const std::function<bool(std::ostream&)>& write,
+                           const std::function<bool()>& cancelled)
 {
   // Renaming onto a symbolic link would replace the link: write the file it points to instead.
   const std::string path = link_target(link_path);
@@ -483,7 +492,7 @@ void write_point_set_file_atomically(const std::string& link_path, const Point_s
     std::ofstream os(temp, std::ios::binary | std::ios::trunc);
     if(!os)
       fail(std::strerror(errno));
-    if(!write_point_set_stream(os, points, format, ply_binary, ply_comments))
+    if(!write(os))
       fail("write error");
     os.close();
     if(!os)
@@ -507,6 +516,80 @@ void write_point_set_file_atomically(const std::string& link_path, const Point_s
   if(::rename(temp.c_str(), path.c_str()) != 0)
     fail(std::strerror(errno));
   g_temporary_path[0] = '\0';
+}
+
+void write_point_set_file_atomically(const std::string& path, const Point_set& points, File_format format,
+                                     bool ply_binary, const std::string& ply_comments,
+                                     const std::function<bool()>& cancelled)
+{
+  write_file_atomically(path, [&](std::ostream& os) {
+    return write_point_set_stream(os, points, format, ply_binary, ply_comments);
+  }, cancelled);
+}
+
+Ply_point_stream::Ply_point_stream(const std::string& path) : m_path(path)
+{
+  std::uint64_t file_size = 0;
+  std::ifstream in = open_input(path, file_size);
+  ply_check::Header h;
+  try
+  {
+    h = ply_check::read_header(in);
+    ply_check::check_counts(h, bytes_left(in, file_size));
+    if(ply_check::has_long_lists(h))
+      ply_check::check_list_lengths(h, in, file_size);
+  }
+  catch(const ply_check::Error& e)
+  {
+    malformed(path, "PLY", e.what);
+  }
+  m_size = h.vertex_count;
+  m_binary = h.binary;
+  for(const ply_check::Element& e : h.elements)
+  {
+    if(!e.is_vertex())
+      m_other.push_back(std::to_string(e.count) + " " + e.name + (e.count == 1 ? "" : " elements"));
+    else
+      for(const ply_check::Property& p : e.properties)
+        if(p.name != "x" && p.name != "y" && p.name != "z")
+          m_other.push_back("vertex property " + p.name);
+  }
+}
+
+} // namespace nonlocal_smooth_tool
+
+// CGAL's PLY reader builds a value of its output iterator's value type, which a function output
+// iterator does not declare.
+namespace CGAL {
+template <>
+struct value_type_traits<boost::iterators::function_output_iterator<nonlocal_smooth_tool::Point_visitor>>
+{
+  typedef nonlocal_smooth_tool::Point_3 type;
+};
+} // namespace CGAL
+
+namespace nonlocal_smooth_tool {
+
+void Ply_point_stream::for_each_point(const std::function<void(std::uint64_t, const Point_3&)>& f) const
+{
+  std::uint64_t file_size = 0;
+  std::ifstream in = open_input(m_path, file_size);
+  CGAL::IO::set_mode(in, m_binary ? CGAL::IO::BINARY : CGAL::IO::ASCII);
+  std::uint64_t i = 0;
+  const Point_visitor visit{[&](const Point_3& p) {
+    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      throw Io_error("cannot read " + in_quotes(m_path) + ": point " + std::to_string(i) + " has a non-finite coordinate");
+    f(i++, p);
+  }};
+  Cerr_capture quiet;
+  const bool read = CGAL::IO::read_PLY_with_properties(in, boost::make_function_output_iterator(visit),
+                                                       CGAL::IO::make_ply_point_reader(CGAL::Identity_property_map<Point_3>()));
+  if(i < m_size)
+    malformed(m_path, "PLY", "vertex " + std::to_string(i) + ": " +
+                             (m_binary ? "truncated data" : "truncated data or a value that is not a finite number"));
+  if(!read)
+    malformed(m_path, "PLY", m_binary ? "truncated data after the vertices"
+                                      : "truncated data or a value that is not a finite number after the vertices");
 }
 
 const char* temporary_file_being_written() { return g_temporary_path; }

@@ -7,7 +7,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
 
+#include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -68,6 +70,36 @@ struct Write_cancelled {};
 void write_point_set_file_atomically(const std::string& path, const Point_set& points, File_format format,
                                      bool ply_binary, const std::string& ply_comments,
                                      const std::function<bool()>& cancelled = {});
+
+// Writes to `path` as write_point_set_file_atomically() does, the content coming from `write`
+// (false: the stream failed).
+void write_file_atomically(const std::string& path, const std::function<bool(std::ostream&)>& write,
+                           const std::function<bool()>& cancelled = {});
+
+// A PLY file read point by point, for clouds that need not fit in memory: the header is checked as
+// read_point_set_file() checks it, and for_each_point() streams the vertices' x, y, z through
+// CGAL's reader, as many times as needed.
+class Ply_point_stream
+{
+public:
+  // Throws Io_error for a missing, unreadable or malformed file.
+  explicit Ply_point_stream(const std::string& path);
+
+  std::uint64_t size() const { return m_size; }
+  bool binary() const { return m_binary; }
+  // What the file holds besides the vertices' x, y, z (other vertex properties, other elements).
+  const std::vector<std::string>& other_contents() const { return m_other; }
+
+  // Calls f(i, p) for the vertices i = 0, 1, ... in order. Throws Io_error on truncated data or a
+  // non-finite coordinate.
+  void for_each_point(const std::function<void(std::uint64_t, const Point_3&)>& f) const;
+
+private:
+  std::string m_path;
+  std::uint64_t m_size = 0;
+  bool m_binary = false;
+  std::vector<std::string> m_other;
+};
 
 // The temporary file being written, or empty: lets a signal handler remove it.
 const char* temporary_file_being_written();

@@ -7,9 +7,13 @@
 #include "point_set_io.h"
 
 #include <CGAL/Nonlocal_smoothing/statistics.h>
+#include <CGAL/Nonlocal_smoothing/internal/tile_settings.h>
 #include <CGAL/Nonlocal_smoothing/support/smoothing_options.h>
 
+#include <Eigen/Core>
+
 #include <functional>
+#include <vector>
 
 namespace nonlocal_smooth_tool {
 
@@ -27,6 +31,24 @@ CGAL::Nonlocal_smoothing::Statistics smooth_sequential(Point_set& points, const 
 CGAL::Nonlocal_smoothing::Statistics smooth_parallel(Point_set& points, const Smoothing_options& options,
                                                      const std::function<bool(double)>& callback);
 bool parallel_available();
+
+// The same on a vector of points (one tile of a run in tiles).
+using Point_vector = std::vector<Point_3>;
+CGAL::Nonlocal_smoothing::Statistics smooth(Point_vector& points, const Smoothing_options& options,
+                                            const std::function<bool(double)>& callback);
+CGAL::Nonlocal_smoothing::Statistics smooth_sequential(Point_vector& points, const Smoothing_options& options,
+                                                       const std::function<bool(double)>& callback);
+CGAL::Nonlocal_smoothing::Statistics smooth_parallel(Point_vector& points, const Smoothing_options& options,
+                                                     const std::function<bool(double)>& callback);
+
+// The settings shared by the tiles of a run in tiles of `n` points, measured on `core` (one tile's
+// core points) as CGAL::nonlocal_position_smooth_point_set_in_tiles() measures them.
+using Tile_settings = CGAL::Nonlocal_smoothing::internal::Tile_settings;
+Tile_settings tile_settings(const std::vector<Eigen::Vector3d>& core, std::size_t n, const Smoothing_options& options);
+Tile_settings tile_settings_sequential(const std::vector<Eigen::Vector3d>& core, std::size_t n,
+                                       const Smoothing_options& options);
+Tile_settings tile_settings_parallel(const std::vector<Eigen::Vector3d>& core, std::size_t n,
+                                     const Smoothing_options& options);
 
 } // namespace nonlocal_smooth_tool
 

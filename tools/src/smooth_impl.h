@@ -6,6 +6,7 @@
 
 #include "smooth.h"
 
+#include <CGAL/nonlocal_position_smooth_point_set_in_tiles.h>
 #include <CGAL/Nonlocal_smoothing/support/smooth_with_options.h>
 
 namespace nonlocal_smooth_tool {
@@ -16,6 +17,22 @@ CGAL::Nonlocal_smoothing::Statistics smooth_with(Point_set& points, const Smooth
 {
   return CGAL::Nonlocal_smoothing::support::smooth_with_options<ConcurrencyTag>(points, points.point_map(),
                                                                                 options, callback);
+}
+
+template <typename ConcurrencyTag>
+CGAL::Nonlocal_smoothing::Statistics smooth_with(Point_vector& points, const Smoothing_options& options,
+                                                 const std::function<bool(double)>& callback)
+{
+  return CGAL::Nonlocal_smoothing::support::smooth_with_options<ConcurrencyTag>(
+    points, CGAL::Identity_property_map<Point_3>(), options, callback);
+}
+
+template <typename ConcurrencyTag>
+Tile_settings tile_settings_with(const std::vector<Eigen::Vector3d>& core, std::size_t n, const Smoothing_options& options)
+{
+  return CGAL::Nonlocal_smoothing::internal::measure_tile_settings<ConcurrencyTag>(
+    core, n, options.neighbors.value_or(0u), options.peer_window.value_or(0u),
+    options.iterations.value_or(CGAL::Nonlocal_smoothing::default_number_of_iterations(options.chosen_variant())));
 }
 
 } // namespace nonlocal_smooth_tool

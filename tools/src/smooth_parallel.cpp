@@ -24,4 +24,24 @@ CGAL::Nonlocal_smoothing::Statistics smooth_parallel(Point_set& points, const Sm
 #endif
 }
 
+CGAL::Nonlocal_smoothing::Statistics smooth_parallel(Point_vector& points, const Smoothing_options& options,
+                                                     const std::function<bool(double)>& callback)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return smooth_with<CGAL::Parallel_tag>(points, options, callback);
+#else
+  return smooth_sequential(points, options, callback);
+#endif
+}
+
+Tile_settings tile_settings_parallel(const std::vector<Eigen::Vector3d>& core, std::size_t n,
+                                     const Smoothing_options& options)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return tile_settings_with<CGAL::Parallel_tag>(core, n, options);
+#else
+  return tile_settings_sequential(core, n, options);
+#endif
+}
+
 } // namespace nonlocal_smooth_tool

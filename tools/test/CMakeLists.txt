@@ -11,10 +11,17 @@ add_test(NAME tool_units COMMAND sh -c
          "rm -rf '${_work}/units' && mkdir -p '${_work}/units' && exec '$<TARGET_FILE:test_tool_units>' '${_work}/units'")
 
 foreach(_case help ply_properties ply_encoding text_formats bad_input bad_options overwrite in_place
-              interrupt summary variants threads)
+              interrupt summary variants threads tiles)
   add_test(NAME tool_cli_${_case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:nonlocal_smooth> ${_work}/cli ${_case})
 endforeach()
+
+# The tool's run in tiles equals the library's (tools/test/test_tiled_tool.cpp).
+add_executable(test_tiled_tool test_tiled_tool.cpp)
+target_link_libraries(test_tiled_tool PRIVATE CGAL_nonlocal_smoothing)
+target_include_directories(test_tiled_tool PRIVATE ${PROJECT_SOURCE_DIR}/test)
+add_test(NAME tool_tiled_run COMMAND sh -c
+         "rm -rf '${_work}/tiled' && mkdir -p '${_work}/tiled' && exec '$<TARGET_FILE:test_tiled_tool>' '$<TARGET_FILE:nonlocal_smooth>' '${_work}/tiled'")
 
 # The readers on a few thousand damaged files (tools/test/reader_mutation_test.cpp); the full run
 # with its counts is benchmark/reader_mutation/run.sh.

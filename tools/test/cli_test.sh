@@ -382,6 +382,38 @@ threads)
   run "${PAPER[@]}" in.xyz paper_all.xyz; expect_rc 0
   cmp -s paper_seq.xyz paper_one.xyz && cmp -s paper_seq.xyz paper_all.xyz || fail "the paper's variant: thread counts differ"
   ;;
+tiles)
+  # A run in tiles: 4 tiles of 75 points (K = 10, window 50, so at least 102 points a tile).
+  run "${SMALL[@]}" --tile-points 102 in.ply tiles.ply; expect_rc 0
+  echo "$OUT" | grep -q "(in tiles)" || fail "no tiled summary: $OUT"
+  echo "$OUT" | grep -q "tiles                  4 of at most 102 points" || fail "not 4 tiles: $OUT"
+  expect_err "not kept from the input (a run in tiles writes x, y, z only): vertex property nx"
+  head -2 tiles.ply | grep -q "format ascii" || fail "ASCII input did not give ASCII output"
+  grep -q "^element vertex 300" tiles.ply || fail "not 300 vertices"
+  ply_columns in.ply x y z > a.txt; ply_columns tiles.ply x y z > b.txt
+  coordinates_changed a.txt b.txt || fail "no point moved"
+  run "${SMALL[@]}" --tile-points 102 --binary --quiet in.ply tiles_binary.ply; expect_rc 0
+  [ -z "$OUT" ] || fail "--quiet printed: $OUT"
+  head -2 tiles_binary.ply | grep -q "format binary_little_endian" || fail "--binary ignored"
+  run "${SMALL[@]}" --max-memory 512 --quiet in.ply one_tile.ply; expect_rc 0
+  expect_failure 2 "INPUT and OUTPUT must be PLY files" "${SMALL[@]}" --tile-points 102 in.xyz out.ply
+  expect_failure 2 "INPUT and OUTPUT must be PLY files" "${SMALL[@]}" --tile-points 102 in.ply out.xyz
+  expect_failure 2 "cannot run in tiles" "${PAPER[@]}" --tile-points 102 in.ply out.ply
+  expect_failure 2 "exclude each other" "${SMALL[@]}" --tile-points 102 --max-memory 512 in.ply out.ply
+  expect_failure 2 "--tile-points" "${SMALL[@]}" --tile-points 1 in.ply out.ply
+  expect_failure 1 "twice the peer window" "${SMALL[@]}" --tile-points 60 in.ply out.ply
+  expect_failure 1 "at least" "${SMALL[@]}" --max-memory 10 in.ply out.ply
+  # Unreadable input: truncated binary data.
+  head -c 2000 tiles_binary.ply > truncated.ply
+  expect_failure 1 "truncated" "${SMALL[@]}" --tile-points 102 truncated.ply out.ply
+  [ ! -e out.ply ] || fail "output written from a truncated input"
+  NONLOCAL_SMOOTH_TEST_INTERRUPT=1 "$TOOL" "${SMALL[@]}" --tile-points 102 in.ply interrupted.ply >stdout.txt 2>stderr.txt
+  RC=$?; ERR=$(cat stderr.txt)
+  expect_rc 130
+  [ ! -e interrupted.ply ] || fail "output written after interruption"
+  if ls -a | grep -q 'nonlocal-tiles'; then fail "scratch directory left: $(ls -a)"; fi
+  no_temp_files
+  ;;
 *)
   fail "unknown case"
   ;;

@@ -49,7 +49,9 @@ struct Statistics
   double bounding_box_diagonal = 0;       ///< length of the input's bounding-box diagonal (the unit of \f$\theta\f$)
   std::size_t iterations_done = 0;        ///< completed iterations
   bool interrupted = false;               ///< the callback asked to stop; the points were left unchanged
-  std::vector<Iteration_statistics> iterations; ///< one entry per completed iteration
+  std::vector<Iteration_statistics> iterations; ///< one entry per completed iteration (empty after a run in tiles)
+  std::size_t number_of_tiles = 0;        ///< tiles of a run in tiles (`nonlocal_position_smooth_point_set_in_tiles()`), 0 otherwise
+  std::size_t points_in_halos = 0;        ///< points read again as the halo of another tile, summed over the tiles
 
   /// Mean similar-patch count of the first iteration (0 if none ran).
   double mean_similar_patches() const { return iterations.empty() ? 0. : iterations.front().mean_similar_patches; }

@@ -1,0 +1,44 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_TILE_SETTINGS_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_TILE_SETTINGS_H
+
+#include <CGAL/license/Point_set_processing_3.h>
+
+#include <cmath>
+#include <cstddef>
+
+/// \cond SKIP_IN_MANUAL
+namespace CGAL {
+namespace Nonlocal_smoothing {
+namespace internal {
+
+// The parameters every tile of a run in tiles uses, so that the tiles agree where they meet.
+struct Tile_settings
+{
+  unsigned int k = 0;
+  unsigned int window = 0;
+  unsigned int iterations = 0;
+  double window_radius = 0.; // the measured 99th percentile of the peer window's radius, input units
+  double patch_radius = 0.;  // the same for the patch
+  double halo = 0.;      // the halo width, in the input's units
+};
+
+// How far the result at a point can depend on other points: an iteration moves a point with its
+// peer window (the `window` nearest points) and each peer's patch (its `k` nearest), so one iteration
+// reaches the window's radius plus a patch's radius, and iterations chain. The radii are high
+// quantiles measured on the cloud (`window_radius`, `patch_radius`); `safety` covers the points
+// whose neighbourhoods are wider still and the points' motion.
+inline double tile_halo_width(double window_radius, double patch_radius, unsigned int iterations,
+                              double safety = 1.5)
+{
+  return safety * double(iterations) * (window_radius + patch_radius);
+}
+
+} // namespace internal
+} // namespace Nonlocal_smoothing
+} // namespace CGAL
+/// \endcond
+
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_TILE_SETTINGS_H

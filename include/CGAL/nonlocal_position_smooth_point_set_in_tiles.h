@@ -1,0 +1,299 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_NONLOCAL_POSITION_SMOOTH_POINT_SET_IN_TILES_H
+#define CGAL_NONLOCAL_POSITION_SMOOTH_POINT_SET_IN_TILES_H
+
+#include <CGAL/license/Point_set_processing_3.h>
+
+#include <CGAL/nonlocal_position_smooth_point_set.h>
+#include <CGAL/Nonlocal_smoothing/tiling.h>
+#include <CGAL/Nonlocal_smoothing/internal/data_scale.h>
+#include <CGAL/Nonlocal_smoothing/internal/distinct_positions.h>
+#include <CGAL/Nonlocal_smoothing/internal/normalized_frame.h>
+#include <CGAL/Nonlocal_smoothing/internal/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/tile_settings.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+
+/// \cond SKIP_IN_MANUAL
+namespace Nonlocal_smoothing {
+namespace internal {
+
+template <typename Point>
+Tiling::Point tiling_point(const Point& p)
+{
+  return Tiling::Point{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+}
+
+// The named parameters of one tile's run: the settings shared by all tiles, and `callback`.
+inline auto tile_parameters(const Tile_settings& s, double radius, const std::function<bool(double)>& callback)
+{
+  return CGAL::Nonlocal_smoothing::parameters::combine(
+           CGAL::parameters::number_of_iterations(s.iterations).neighbor_radius(radius).callback(callback),
+           CGAL::Nonlocal_smoothing::parameters::number_of_neighbors(s.k),
+           CGAL::Nonlocal_smoothing::parameters::peer_window_size(s.window));
+}
+
+// Smooths one tile (its core and halo points, in input order) with the shared settings; the error
+// of a tile that cannot be smoothed names the tile.
+template <typename ConcurrencyTag, typename Point>
+CGAL::Nonlocal_smoothing::Statistics
+smooth_tile(std::vector<Point>& tile, std::size_t t, const Tile_settings& s, double radius,
+            const std::function<bool(double)>& callback)
+{
+  try
+  {
+    return CGAL::nonlocal_position_smooth_point_set<ConcurrencyTag>(tile, tile_parameters(s, radius, callback));
+  }
+  catch(const std::invalid_argument& e)
+  {
+    throw std::invalid_argument("tile " + std::to_string(t) + " (" + std::to_string(tile.size()) +
+                                " points with its halo): " + e.what());
+  }
+}
+
+// The 99th percentile of the distance from a point of `index` to its `k`-th nearest neighbour, over
+// at most 4096 points taken at a regular stride.
+inline double neighbor_radius_quantile(const Neighbor_index& index, const std::vector<Eigen::Vector3d>& positions,
+                                       unsigned int k)
+{
+  const std::size_t n = positions.size();
+  const unsigned int kk = (unsigned int)((std::min<std::size_t>)(k, n));
+  const std::size_t stride = (std::max<std::size_t>)(1, n / 4096);
+  std::vector<Index> row(kk);
+  std::vector<double> radii;
+  for(std::size_t i = 0; i < n; i += stride)
+  {
+    const Index m = index.query(Index(i), kk, 0., row.data());
+    double r = 0.;
+    for(Index j = 0; j < m; ++j)
+      r = (std::max)(r, (positions[row[j]] - positions[i]).norm());
+    radii.push_back(r);
+  }
+  const std::size_t q = (radii.size() * 99) / 100;
+  std::nth_element(radii.begin(), radii.begin() + std::ptrdiff_t(q), radii.end());
+  return radii[q];
+}
+
+// The settings of a run in tiles of a cloud of `n` points, measured on `sample` (the core points of
+// one tile, in the input's units): the improved variant's default K from its pilot on that tile (as
+// the public function measures it on the whole cloud, with the paper's table for n points as the
+// upper bound), the default window 5K, and the halo of `tile_halo_width()` at the measured window
+// and patch radii. `k` or `window` 0 means the default.
+template <typename ConcurrencyTag>
+Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, std::size_t n, unsigned int k,
+                                    unsigned int window, unsigned int iterations)
+{
+  const Normalized_frame frame(sample.begin(), sample.end(), CGAL::Identity_property_map<Eigen::Vector3d>());
+  const std::vector<Eigen::Vector3d> positions = distinct_positions(frame.points()).points;
+  Tile_settings s;
+  s.k = k != 0 ? k
+               : (std::min)(Scale_rule().patch_size(estimate_data_scale<ConcurrencyTag>(positions).noise_to_spacing()),
+                            CGAL::Nonlocal_smoothing::default_number_of_neighbors(n));
+  s.window = window != 0 ? window : CGAL::Nonlocal_smoothing::default_peer_window_size(s.k);
+  s.iterations = iterations;
+  const Neighbor_index index(positions);
+  s.window_radius = frame.to_input_length(neighbor_radius_quantile(index, positions, s.window));
+  s.patch_radius = frame.to_input_length(neighbor_radius_quantile(index, positions, s.k));
+  s.halo = tile_halo_width(s.window_radius, s.patch_radius, s.iterations);
+  return s;
+}
+
+// The core points of the tile of `cores` with the most of them (the first of the largest), where the
+// settings shared by all tiles are measured.
+inline std::vector<Eigen::Vector3d> largest_core(const std::vector<Tiling::Point>& coords, const Tiling& cores)
+{
+  std::vector<std::size_t> count(cores.size(), 0);
+  for(const Tiling::Point& p : coords)
+    ++count[cores.tile_of(p)];
+  std::size_t largest = 0;
+  for(std::size_t t = 1; t < count.size(); ++t)
+    if(count[t] > count[largest])
+      largest = t;
+  std::vector<Eigen::Vector3d> core;
+  core.reserve(count[largest]);
+  for(const Tiling::Point& p : coords)
+    if(cores.tile_of(p) == largest)
+      core.emplace_back(p[0], p[1], p[2]);
+  return core;
+}
+
+} // namespace internal
+} // namespace Nonlocal_smoothing
+/// \endcond
+
+/**
+   \ingroup PkgNonlocalSmoothingRef
+
+   Smooths `points` as `nonlocal_position_smooth_point_set()` with the improved variant does, one
+   spatial tile at a time, so that the working memory is that of one tile (at most `tile_points`
+   points and its halo) instead of the whole cloud's; the points themselves stay where they are.
+
+   The tiles are those of `CGAL::Nonlocal_smoothing::Tiling` on the points, with halos as wide as
+   the filter's reach: 1.5 times `iterations` times the radius of the peer window plus the radius of
+   a patch, both the 99th percentile measured on the tile with the most points (the width is
+   reported, in the input's units, by the tool). Every tile is smoothed with the same \f$K\f$, peer window and iterations: the
+   ones given, or \f$K\f$ measured by the pilot on the tile with the most points (as the public
+   function measures it on the whole cloud), the default window \f$5K\f$, and 2 iterations. Each
+   tile's core points get the tile's result.
+
+   A point sees the same neighbourhoods as in one run of the whole cloud with these parameters.
+   The result is not bitwise that run's: the noise level, the median radius and the residual
+   statistics are measured per tile, and the orientation of the frames propagates within each tile,
+   so a core point may differ from the single run where these differ; the manual gives the measured
+   differences. Sequential and parallel runs are bitwise identical, and so are this function and the
+   tool's tiled run (`nonlocal_smooth --tile-points`) on the same points.
+
+   \tparam ConcurrencyTag as for `nonlocal_position_smooth_point_set()`; the tiles run one after
+                          the other, each in parallel.
+   \param points input point range, modified in place
+   \param tile_points the most points in a tile's core
+   \param np the named parameters of `nonlocal_position_smooth_point_set()` that the improved
+             variant reads: `point_map`, `geom_traits`, `number_of_neighbors`, `neighbor_radius`,
+             `number_of_iterations`, `peer_window_size`, `callback` (called with the progress of
+             the whole run; a `false` leaves every point unchanged).
+
+   \returns the number of tiles and halo points, \f$K\f$, the window and the mean displacement;
+            per-iteration statistics are those of the tiles and are not returned.
+
+   \throws std::invalid_argument on the paper's variant (its similar patches are searched over the
+           whole cloud, so it has no bounded reach), `tile_points` below 2 (peer window + 1), a tile
+           whose points cannot be smoothed (the message names it), and the errors of
+           `nonlocal_position_smooth_point_set()`. The points are then left unchanged.
+*/
+template <typename ConcurrencyTag,
+          typename PointRange,
+          typename NamedParameters = parameters::Default_named_parameters>
+Nonlocal_smoothing::Statistics
+nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile_points,
+                                            const NamedParameters& np = parameters::default_values())
+{
+  namespace NL = Nonlocal_smoothing::internal;
+  namespace NLnp = Nonlocal_smoothing::internal_np;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using Nonlocal_smoothing::Tiling;
+  using Nonlocal_smoothing::Variant;
+
+  typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  typedef typename NP_helper::Point_map PointMap;
+  typedef typename NP_helper::Geom_traits Kernel;
+  typedef typename Kernel::Point_3 Point;
+
+  const std::string who = "nonlocal_position_smooth_point_set_in_tiles: ";
+  const Variant variant = choose_parameter(get_parameter(np, NLnp::variant), Nonlocal_smoothing::default_variant);
+  if(variant == Variant::PAPER)
+    throw std::invalid_argument(who + "the paper's variant searches similar patches over the whole cloud "
+                                      "and cannot run in tiles");
+  NL::reject_parameters_of_other_variant<NamedParameters>(variant);
+  const PointMap point_map = NP_helper::get_point_map(points, np);
+  const unsigned int k = choose_parameter(get_parameter(np, NLnp::number_of_neighbors), 0u);
+  const unsigned int window = choose_parameter(get_parameter(np, NLnp::peer_window_size), 0u);
+  const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
+                                                   Nonlocal_smoothing::default_number_of_iterations(variant));
+  const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
+                                                         typename Kernel::FT(0)));
+  const std::function<bool(double)> callback = choose_parameter(get_parameter(np, internal_np::callback),
+                                                                std::function<bool(double)>());
+
+  std::vector<Tiling::Point> coords;
+  for(auto it = points.begin(); it != points.end(); ++it)
+  {
+    coords.push_back(NL::tiling_point(get(point_map, *it)));
+    for(double c : coords.back())
+      if(!std::isfinite(c))
+        throw std::invalid_argument(who + "point " + std::to_string(coords.size() - 1) +
+                                    " has a non-finite coordinate");
+  }
+  const std::size_t n = coords.size();
+  if(n == 0)
+    throw std::invalid_argument(who + "empty point range");
+
+  // The cores first; the halo width follows from the spacing measured on the largest core.
+  const std::size_t stride = Tiling::sample_stride(n);
+  std::vector<Tiling::Point> sample;
+  for(std::size_t i = 0; i < n; i += stride)
+    sample.push_back(coords[i]);
+  const NL::Tile_settings settings = NL::measure_tile_settings<ConcurrencyTag>(
+    NL::largest_core(coords, Tiling(sample, stride, tile_points, 0.)), n, k, window, iterations);
+  if(tile_points < 2 * std::size_t(settings.window + 1))
+    throw std::invalid_argument(who + "tile_points must be at least twice the peer window + 1 (" +
+                                std::to_string(2 * std::size_t(settings.window + 1)) + ")");
+  const Tiling tiling(std::move(sample), stride, tile_points, settings.halo);
+
+  // Progress: the points smoothed so far, halos included, against all of them.
+  std::vector<std::size_t> reach(tiling.size(), 0);
+  for(const Tiling::Point& p : coords)
+    tiling.for_each_tile_reaching(p, [&reach](std::size_t t) { ++reach[t]; });
+  std::size_t total = 0;
+  for(std::size_t r : reach)
+    total += r;
+
+  Nonlocal_smoothing::Statistics stats;
+  stats.variant = variant;
+  stats.number_of_points = n;
+  stats.number_of_neighbors = settings.k;
+  stats.peer_window_size = settings.window;
+  stats.number_of_tiles = tiling.size();
+  stats.points_in_halos = total - n;
+
+  std::vector<Point> smoothed(n);
+  std::vector<Point> tile;
+  std::size_t done = 0;
+  for(std::size_t t = 0; t < tiling.size(); ++t)
+  {
+    tile.clear();
+    std::size_t i = 0;
+    for(auto it = points.begin(); it != points.end(); ++it, ++i)
+      if(tiling.reaches(t, coords[i]))
+        tile.push_back(get(point_map, *it));
+    std::function<bool(double)> tile_callback;
+    if(callback)
+      tile_callback = [&callback, done, total, size = tile.size()](double f) {
+        return callback((double(done) + f * double(size)) / double(total));
+      };
+    const Nonlocal_smoothing::Statistics ts = NL::smooth_tile<ConcurrencyTag>(tile, t, settings, radius, tile_callback);
+    if(ts.interrupted)
+    {
+      stats.interrupted = true;
+      return stats;
+    }
+    std::size_t j = 0;
+    i = 0;
+    for(const Tiling::Point& p : coords)
+    {
+      if(tiling.reaches(t, p))
+      {
+        if(tiling.tile_of(p) == t)
+          smoothed[i] = tile[j];
+        ++j;
+      }
+      ++i;
+    }
+    done += tile.size();
+  }
+
+  double sum_move = 0.;
+  std::size_t i = 0;
+  for(auto it = points.begin(); it != points.end(); ++it, ++i)
+  {
+    sum_move += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(point_map, *it), smoothed[i])));
+    put(point_map, *it, smoothed[i]);
+  }
+  stats.iterations_done = settings.iterations;
+  stats.mean_displacement = sum_move / double(n);
+  return stats;
+}
+
+} // namespace CGAL
+
+#endif // CGAL_NONLOCAL_POSITION_SMOOTH_POINT_SET_IN_TILES_H
