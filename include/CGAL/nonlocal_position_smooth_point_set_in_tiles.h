@@ -139,9 +139,9 @@ inline std::vector<Eigen::Vector3d> largest_core(const std::vector<Tiling::Point
    points and its halo) instead of the whole cloud's; the points themselves stay where they are.
 
    The tiles are those of `CGAL::Nonlocal_smoothing::Tiling` on the points, with halos as wide as
-   the filter's reach: 1.5 times `iterations` times the radius of the peer window plus the radius of
-   a patch, both the 99th percentile measured on the tile with the most points (the width is
-   reported, in the input's units, by the tool). Every tile is smoothed with the same \f$K\f$, peer window and iterations: the
+   the filter's reach: `iterations` times the radius of the peer window plus the radius of a patch,
+   both the 99th percentile measured on the tile with the most points (the width is reported, in
+   the input's units, by the tool). Every tile is smoothed with the same \f$K\f$, peer window and iterations: the
    ones given, or \f$K\f$ measured by the pilot on the tile with the most points (as the public
    function measures it on the whole cloud), the default window \f$5K\f$, and 2 iterations. Each
    tile's core points get the tile's result.

@@ -249,8 +249,12 @@ Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string
   double sum_move = 0.;
   for(std::size_t t = 0; t < tiling.size(); ++t)
   {
-    std::vector<Tile_entry> entries(c.reach[t]);
+    // The tile's points, their input indices, and whether they are in the core.
+    Point_vector points;
+    std::vector<std::uint64_t> index;
+    std::vector<bool> in_core;
     {
+      std::vector<Tile_entry> entries(c.reach[t]);
       const std::string path = scratch.file(tile_file_name(t));
       std::ifstream tile_in(path, std::ios::binary);
       tile_in.read(reinterpret_cast<char*>(entries.data()), std::streamsize(entries.size() * sizeof(Tile_entry)));
@@ -258,13 +262,25 @@ Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string
         scratch_failure(output, "cannot read back " + tile_file_name(t));
       tile_in.close();
       std::filesystem::remove(path);
+      points.reserve(entries.size());
+      index.reserve(entries.size());
+      in_core.reserve(entries.size());
+      for(const Tile_entry& e : entries)
+      {
+        points.emplace_back(e.xyz[0], e.xyz[1], e.xyz[2]);
+        index.push_back(e.index);
+        in_core.push_back(tiling.tile_of(coordinates(points.back())) == t);
+      }
     }
-    Point_vector points;
-    points.reserve(entries.size());
-    for(const Tile_entry& e : entries)
-      points.emplace_back(e.xyz[0], e.xyz[1], e.xyz[2]);
+    const Point_vector original = [&] {
+      Point_vector core;
+      for(std::size_t j = 0; j < points.size(); ++j)
+        if(in_core[j])
+          core.push_back(points[j]);
+      return core;
+    }();
 
-    std::function<bool(double)> tile_callback = [&, size = entries.size()](double f) {
+    std::function<bool(double)> tile_callback = [&, size = points.size()](double f) {
       return callback((double(done) + f * double(size)) / double(total));
     };
     CGAL::Nonlocal_smoothing::Statistics ts;
@@ -283,18 +299,16 @@ Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string
       report.stats.interrupted = true;
       return report;
     }
-    for(std::size_t j = 0; j < entries.size(); ++j)
+    for(std::size_t j = 0, c_j = 0; j < points.size(); ++j)
     {
-      const Tile_entry& e = entries[j];
-      const Point_3 original(e.xyz[0], e.xyz[1], e.xyz[2]);
-      if(tiling.tile_of(coordinates(original)) != t)
+      if(!in_core[j])
         continue;
       const double xyz[3] = {points[j].x(), points[j].y(), points[j].z()};
-      if(::pwrite(smoothed, xyz, sizeof(xyz), off_t(e.index * 24)) != off_t(sizeof(xyz)))
+      if(::pwrite(smoothed, xyz, sizeof(xyz), off_t(index[j] * 24)) != off_t(sizeof(xyz)))
         scratch_failure(output, std::strerror(errno));
-      sum_move += std::sqrt(CGAL::squared_distance(original, points[j]));
+      sum_move += std::sqrt(CGAL::squared_distance(original[c_j++], points[j]));
     }
-    done += entries.size();
+    done += points.size();
   }
   progress.end();
 

@@ -32,12 +32,12 @@ struct Tiled_run_report
   std::vector<std::string> dropped;  // what the input holds besides x, y, z (not written)
 };
 
-// The memory a tile of `points` points (halo included) needs: the call's state (about 720 bytes a
-// point, measured by benchmark/run_scan_speed.sh) and the tool's copies of the tile, with a margin.
-constexpr std::uint64_t tile_bytes_per_point = 1100;
-// What the tool holds besides the tile: the sample the tiles are cut from (at most 2^20 points),
-// the program and its libraries.
-constexpr std::uint64_t tiled_run_base_bytes = std::uint64_t(128) << 20;
+// The memory a tile needs per point (halo included): the call's state (about 720 bytes a point,
+// measured by benchmark/run_scan_speed.sh), the tile's points and indices (33 bytes), and a margin.
+constexpr std::uint64_t tile_bytes_per_point = 800;
+// What the tool holds besides the tile: the program and its libraries (the sample the tiles are
+// cut from, at most 2^20 points, is freed before the tiles run).
+constexpr std::uint64_t tiled_run_base_bytes = std::uint64_t(64) << 20;
 
 // Smooths the PLY file `input` into the PLY file `output` one tile at a time, as
 // CGAL::nonlocal_position_smooth_point_set_in_tiles() does in memory (bitwise the same result),

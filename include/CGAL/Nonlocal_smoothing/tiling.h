@@ -19,14 +19,15 @@ namespace Nonlocal_smoothing {
   \ingroup PkgNonlocalSmoothingRef
 
   Spatial tiles for smoothing a cloud in parts (`CGAL::nonlocal_position_smooth_point_set_in_tiles()`,
-  the tool's `--tile-points`): a kd-split of space, each cell (a tile's *core*) holding at most
-  `tile_points` points, and a *halo*: the points within `halo` (along each axis) of a core are read
+  the tool's `--tile-points`): a kd-split of space at medians, each cell (a tile's *core*) holding
+  at most `tile_points` points, and a *halo*: the points within `halo` (along each axis) of a core are read
   with it, so that the core's points see their neighbourhoods whole.
 
   The split is made on a sample of the cloud: every `sample_stride(n)`-th point, in input order, so
   that a program that streams the cloud and one that holds it find the same tiles. A cell is split at
-  the median sample point of its widest axis; a point equal to the split value goes to the upper side,
-  so every point has exactly one tile, wherever it lies (also outside the sample's bounding box).
+  the median sample point along the axis whose cut has the fewest sample points within the halo width
+  (the widest axis without a halo or on a tie); a point equal to the split value goes to the upper
+  side, so every point has exactly one tile, wherever it lies (also outside the sample's bounding box).
 */
 class Tiling
 {
@@ -119,17 +120,33 @@ private:
           lo[a] = (std::min)(lo[a], (*it)[a]);
           hi[a] = (std::max)(hi[a], (*it)[a]);
         }
-      axis = 0;
-      for(int a = 1; a < 3; ++a)
-        if(hi[a] - lo[a] > hi[axis] - lo[axis])
-          axis = a;
+      // Of the three median splits, the one that puts the fewest points within the halo width of
+      // the cut (each of them is read twice): a cut along a dense sheet of the surface would put the
+      // whole sheet in both halos. Without a halo, or on a tie, the widest axis.
       Iterator median = begin + std::ptrdiff_t(count / 2);
-      std::nth_element(begin, median, end, [axis](const Point& a, const Point& b) { return a[axis] < b[axis]; });
-      split_value = (*median)[axis];
-      middle = std::partition(begin, end, [axis, split_value](const Point& p) { return p[axis] < split_value; });
+      std::size_t fewest = count + 1;
+      for(int a = 0; a < 3; ++a)
+      {
+        if(!(hi[a] > lo[a]))
+          continue;
+        std::nth_element(begin, median, end, [a](const Point& p, const Point& q) { return p[a] < q[a]; });
+        const double value = (*median)[a];
+        std::size_t near = 0;
+        if(m_halo > 0.)
+          for(Iterator it = begin; it != end; ++it)
+            near += std::abs((*it)[a] - value) < m_halo;
+        if(near < fewest || (near == fewest && hi[a] - lo[a] > hi[axis] - lo[axis]))
+        {
+          fewest = near;
+          axis = a;
+          split_value = value;
+        }
+      }
+      if(axis >= 0) // else all sample points are equal
+        middle = std::partition(begin, end, [axis, split_value](const Point& p) { return p[axis] < split_value; });
       // A median equal to the lowest value (many equal coordinates) splits nothing below it: the
       // cell is a tile, however many points it has.
-      if(middle == begin || middle == end)
+      if(axis >= 0 && (middle == begin || middle == end))
         axis = -1;
     }
     if(axis < 0)

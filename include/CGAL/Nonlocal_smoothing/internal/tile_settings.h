@@ -28,10 +28,12 @@ struct Tile_settings
 // How far the result at a point can depend on other points: an iteration moves a point with its
 // peer window (the `window` nearest points) and each peer's patch (its `k` nearest), so one iteration
 // reaches the window's radius plus a patch's radius, and iterations chain. The radii are high
-// quantiles measured on the cloud (`window_radius`, `patch_radius`); `safety` covers the points
-// whose neighbourhoods are wider still and the points' motion.
+// quantiles measured on the cloud (`window_radius`, `patch_radius`), which the points' motion
+// barely changes; `safety` widens the halo for the 1% of points whose neighbourhoods are wider.
+// A wider halo buys little: the per-tile statistics, not the halo, dominate the difference with the
+// single run (doc/design_notes.md, "Runs in tiles").
 inline double tile_halo_width(double window_radius, double patch_radius, unsigned int iterations,
-                              double safety = 1.5)
+                              double safety = 1.)
 {
   return safety * double(iterations) * (window_radius + patch_radius);
 }
