@@ -108,25 +108,6 @@ Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, 
   return s;
 }
 
-// The core points of the tile of `cores` with the most of them (the first of the largest), where the
-// settings shared by all tiles are measured.
-inline std::vector<Eigen::Vector3d> largest_core(const std::vector<Tiling::Point>& coords, const Tiling& cores)
-{
-  std::vector<std::size_t> count(cores.size(), 0);
-  for(const Tiling::Point& p : coords)
-    ++count[cores.tile_of(p)];
-  std::size_t largest = 0;
-  for(std::size_t t = 1; t < count.size(); ++t)
-    if(count[t] > count[largest])
-      largest = t;
-  std::vector<Eigen::Vector3d> core;
-  core.reserve(count[largest]);
-  for(const Tiling::Point& p : coords)
-    if(cores.tile_of(p) == largest)
-      core.emplace_back(p[0], p[1], p[2]);
-  return core;
-}
-
 } // namespace internal
 } // namespace Nonlocal_smoothing
 /// \endcond
@@ -224,7 +205,9 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
   for(std::size_t i = 0; i < n; i += stride)
     sample.push_back(coords[i]);
   const NL::Tile_settings settings = NL::measure_tile_settings<ConcurrencyTag>(
-    NL::largest_core(coords, Tiling(sample, stride, tile_points, 0.)), n, k, window, iterations);
+    NL::largest_core([&coords](const auto& f) { std::for_each(coords.begin(), coords.end(), f); },
+                     Tiling(sample, stride, tile_points, 0.)),
+    n, k, window, iterations);
   if(tile_points < 2 * std::size_t(settings.window + 1))
     throw std::invalid_argument(who + "tile_points must be at least twice the peer window + 1 (" +
                                 std::to_string(2 * std::size_t(settings.window + 1)) + ")");

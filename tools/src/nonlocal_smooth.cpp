@@ -164,6 +164,19 @@ void print_summary(std::ostream& os, const T::Options& o, const NL::Statistics& 
   os << std::flush;
 }
 
+// Shows the progress and stops on Ctrl-C. Test hook: NONLOCAL_SMOOTH_TEST_INTERRUPT behaves as if
+// Ctrl-C was pressed as soon as the algorithm reports progress.
+std::function<bool(double)> progress_callback(T::Progress_reporter& progress)
+{
+  const bool test_interrupt = std::getenv("NONLOCAL_SMOOTH_TEST_INTERRUPT") != nullptr;
+  return [&progress, test_interrupt](double f) {
+    if(test_interrupt && !T::interrupt_requested())
+      std::raise(SIGINT);
+    progress.update(f);
+    return !T::interrupt_requested();
+  };
+}
+
 void print_tiled_summary(std::ostream& os, const T::Options& o, const T::Tiled_run_report& r, double total_seconds)
 {
   const NL::Statistics& st = r.stats;
@@ -187,13 +200,7 @@ int run_in_tiles(const T::Options& o, std::chrono::steady_clock::time_point star
     throw T::Usage_error(std::string(o.tile_points ? "--tile-points" : "--max-memory") +
                          ": INPUT and OUTPUT must be PLY files");
   T::Progress_reporter progress(std::cerr, !o.quiet, T::Progress_reporter::is_terminal(2));
-  const bool test_interrupt = std::getenv("NONLOCAL_SMOOTH_TEST_INTERRUPT") != nullptr;
-  std::function<bool(double)> callback = [&](double f) {
-    if(test_interrupt && !T::interrupt_requested())
-      std::raise(SIGINT);
-    progress.update(f);
-    return !T::interrupt_requested();
-  };
+  const std::function<bool(double)> callback = progress_callback(progress);
   std::optional<bool> binary;
   if(o.ply_encoding != T::Ply_encoding::FOLLOW_INPUT)
     binary = o.ply_encoding == T::Ply_encoding::BINARY;
@@ -286,14 +293,7 @@ int run(const std::vector<std::string>& args)
   // by the library, which rejects a window smaller than it.
 
   // Smoothing.
-  // Test hook: behave as if Ctrl-C was pressed as soon as the algorithm reports progress.
-  const bool test_interrupt = std::getenv("NONLOCAL_SMOOTH_TEST_INTERRUPT") != nullptr;
-  std::function<bool(double)> callback = [&](double f) {
-    if(test_interrupt && !T::interrupt_requested())
-      std::raise(SIGINT);
-    progress.update(f);
-    return !T::interrupt_requested();
-  };
+  const std::function<bool(double)> callback = progress_callback(progress);
   progress.begin("smoothing");
   NL::Statistics stats;
   try

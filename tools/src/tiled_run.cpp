@@ -5,6 +5,7 @@
 
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/write_ply_points.h>
+#include <CGAL/Nonlocal_smoothing/internal/tile_settings.h>
 #include <CGAL/Nonlocal_smoothing/tiling.h>
 
 #include <boost/range/counting_range.hpp>
@@ -122,20 +123,12 @@ Cut cut(const Ply_point_stream& in, const std::vector<Tiling::Point>& sample, st
 {
   const std::size_t n = std::size_t(in.size());
   const Tiling cores(sample, stride, tile_points, 0.);
-  std::vector<std::size_t> count(cores.size(), 0);
-  in.for_each_point([&](std::uint64_t, const Point_3& p) { ++count[cores.tile_of(coordinates(p))]; });
-  std::size_t largest = 0;
-  for(std::size_t t = 1; t < count.size(); ++t)
-    if(count[t] > count[largest])
-      largest = t;
-  std::vector<Eigen::Vector3d> core;
-  core.reserve(count[largest]);
-  in.for_each_point([&](std::uint64_t, const Point_3& p) {
-    if(cores.tile_of(coordinates(p)) == largest)
-      core.emplace_back(p.x(), p.y(), p.z());
-  });
+  const auto for_each_point = [&in](const auto& f) {
+    in.for_each_point([&f](std::uint64_t, const Point_3& p) { f(coordinates(p)); });
+  };
+  const std::vector<Eigen::Vector3d> core = CGAL::Nonlocal_smoothing::internal::largest_core(for_each_point, cores);
   Cut c;
-  c.largest_core = count[largest];
+  c.largest_core = core.size();
   c.settings = tile_settings(core, n, options);
   if(tile_points < 2 * std::size_t(c.settings.window + 1))
     throw std::invalid_argument("nonlocal_position_smooth_point_set_in_tiles: tile_points must be at least twice "

@@ -6,8 +6,14 @@
 
 #include <CGAL/license/Point_set_processing_3.h>
 
+#include <CGAL/Nonlocal_smoothing/tiling.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 /// \cond SKIP_IN_MANUAL
 namespace CGAL {
@@ -31,11 +37,29 @@ struct Tile_settings
 // quantiles measured on the cloud (`window_radius`, `patch_radius`), which the points' motion
 // barely changes; `safety` widens the halo for the 1% of points whose neighbourhoods are wider.
 // A wider halo buys little: the per-tile statistics, not the halo, dominate the difference with the
-// single run (doc/design_notes.md, "Runs in tiles").
+// single run (doc/design_notes.md, section 4c).
 inline double tile_halo_width(double window_radius, double patch_radius, unsigned int iterations,
                               double safety = 1.)
 {
   return safety * double(iterations) * (window_radius + patch_radius);
+}
+
+// The core points of the tile of `cores` with the most of them (the first of the largest), where the
+// settings shared by all tiles are measured. `for_each_point(f)` calls f(p) for every point p of the
+// cloud (a Tiling::Point), in the same order each time: twice, to count and to collect.
+template <typename ForEachPoint>
+std::vector<Eigen::Vector3d> largest_core(const ForEachPoint& for_each_point, const Tiling& cores)
+{
+  std::vector<std::size_t> count(cores.size(), 0);
+  for_each_point([&](const Tiling::Point& p) { ++count[cores.tile_of(p)]; });
+  const std::size_t largest = std::size_t(std::max_element(count.begin(), count.end()) - count.begin());
+  std::vector<Eigen::Vector3d> core;
+  core.reserve(count[largest]);
+  for_each_point([&](const Tiling::Point& p) {
+    if(cores.tile_of(p) == largest)
+      core.emplace_back(p[0], p[1], p[2]);
+  });
+  return core;
 }
 
 } // namespace internal
