@@ -38,6 +38,10 @@ target_link_libraries(nonlocal_speed_benchmark PRIVATE nonlocal_smoothing_option
 target_include_directories(nonlocal_speed_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(nonlocal_speed_benchmark PRIVATE NONLOCAL_MESH_DIR="${NONLOCAL_MESH_DIR}")
 
+# The input of benchmark/run_tiled.sh.
+add_executable(make_noisy_ply make_noisy_ply.cpp)
+target_link_libraries(make_noisy_ply PRIVATE nonlocal_support)
+
 if(NONLOCAL_BUILD_TESTS)
   # Quick mode: 3000 points, one model, one noise level; checks the table, finiteness and that the
   # noisy input is worse than every smoother. No timing is checked.
