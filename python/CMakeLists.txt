@@ -18,14 +18,19 @@ set(NONLOCAL_PYTHON_INSTALL_DIR
 pybind11_add_module(nonlocal_smoothing_python MODULE NO_EXTRAS
   src/module.cpp
   src/smooth_sequential.cpp
-  src/smooth_parallel.cpp)
+  src/smooth_parallel.cpp
+  src/tiles.cpp
+  # smooth_tiled() reads and writes its files with the tool's code (CGAL's PLY reader and writer).
+  ${PROJECT_SOURCE_DIR}/tools/src/point_set_io.cpp
+  ${PROJECT_SOURCE_DIR}/tools/src/tile_files.cpp)
+target_include_directories(nonlocal_smoothing_python PRIVATE ${PROJECT_SOURCE_DIR}/tools/src)
 set_target_properties(nonlocal_smoothing_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${_package_dir})
 target_link_libraries(nonlocal_smoothing_python PRIVATE CGAL_nonlocal_smoothing)
 target_compile_definitions(nonlocal_smoothing_python PRIVATE NONLOCAL_SMOOTHING_VERSION="${PROJECT_VERSION}")
 
-set(_python_files __init__.py _core.pyi py.typed)
+set(_python_files __init__.py _core.pyi py.typed tiled.py)
 foreach(_file ${_python_files})
   configure_file(cgal_nonlocal_smoothing/${_file} ${_package_dir}/${_file} COPYONLY)
   list(APPEND _installed_files cgal_nonlocal_smoothing/${_file})

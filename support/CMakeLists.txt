@@ -10,7 +10,6 @@ if(NONLOCAL_BUILD_TOOLS OR NONLOCAL_BUILD_BENCHMARKS)
   find_package(Boost REQUIRED COMPONENTS program_options)
   add_library(nonlocal_smoothing_options STATIC src/smoothing_options.cpp)
   target_link_libraries(nonlocal_smoothing_options PUBLIC nonlocal_support Boost::program_options)
-  set_target_properties(nonlocal_smoothing_options PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
 
 if(NONLOCAL_BUILD_TESTS)

@@ -7,8 +7,6 @@ add_library(nonlocal_smooth_cli STATIC
   src/progress.cpp
   src/interrupt.cpp
   src/tile_files.cpp)
-# Also linked into the Python module (its run in tiles on Dask uses the tile files).
-set_target_properties(nonlocal_smooth_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(nonlocal_smooth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The algorithm's options are parsed by the code shared with the benchmark programs (support/).
 target_link_libraries(nonlocal_smooth_cli PUBLIC CGAL::CGAL nonlocal_smoothing_options)

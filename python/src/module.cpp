@@ -6,6 +6,7 @@
 // library's check, so that Python reports the library's message.
 
 #include "smooth_rows.h"
+#include "tiles.h"
 #include "watched_run.h"
 
 #include <CGAL/Nonlocal_smoothing/parameters.h>
@@ -309,4 +310,5 @@ PYBIND11_MODULE(_core, m)
         py::arg("max_similar") = py::none(), py::arg("descriptor_frame") = py::none(),
         py::arg("threads") = py::none(), py::arg("progress") = py::none(), py::arg("return_statistics") = false,
         NLpy::smooth_doc);
+  NLpy::bind_tiles(m);
 }

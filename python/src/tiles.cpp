@@ -1,0 +1,99 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// The first and last steps of a run in tiles through files (the tool's tile_files.h), for the
+// package's smooth_tiled(), which runs the middle step, smooth() of each tile, as Dask tasks.
+
+#include "tiles.h"
+
+#include "tile_files.h"
+
+#include <CGAL/nonlocal_position_smooth_point_set_in_tiles.h>
+
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace CGAL {
+namespace Nonlocal_smoothing {
+namespace python {
+namespace {
+
+namespace T = nonlocal_smooth_tool;
+
+// What a Python dict carries of a plan: what assemble_tiles() and the tasks need.
+py::dict plan_to_dict(const T::Tile_plan& plan)
+{
+  return py::dict("points"_a = plan.points, "binary_input"_a = plan.binary_input, "dropped"_a = plan.dropped,
+                  "tile_points"_a = plan.tile_points, "k"_a = plan.settings.k, "peer_window"_a = plan.settings.window,
+                  "iterations"_a = plan.settings.iterations, "halo"_a = plan.settings.halo, "reach"_a = plan.reach);
+}
+
+T::Tile_plan plan_from_dict(const py::dict& d)
+{
+  T::Tile_plan plan;
+  plan.points = d["points"].cast<std::uint64_t>();
+  plan.reach = d["reach"].cast<std::vector<std::size_t>>();
+  return plan;
+}
+
+py::dict plan_tiles(const std::string& input, const std::string& dir, std::size_t tile_points,
+                    std::optional<unsigned int> k, std::optional<unsigned int> peer_window, unsigned int iterations)
+{
+  T::Tile_request request;
+  request.tile_points = tile_points;
+  T::Tile_plan plan;
+  {
+    py::gil_scoped_release release;
+    plan = T::plan_tiles(input, dir, request, [&](const std::vector<Eigen::Vector3d>& core, std::size_t n) {
+#ifdef CGAL_LINKED_WITH_TBB
+      typedef CGAL::Parallel_tag Tag;
+#else
+      typedef CGAL::Sequential_tag Tag;
+#endif
+      return internal::measure_tile_settings<Tag>(core, n, k.value_or(0u), peer_window.value_or(0u), iterations);
+    });
+  }
+  return plan_to_dict(plan);
+}
+
+void assemble_tiles(const std::string& dir, const py::dict& plan, const std::string& output, bool binary)
+{
+  const T::Tile_plan p = plan_from_dict(plan);
+  py::gil_scoped_release release;
+  T::assemble_tiles(dir, p, output, binary);
+}
+
+} // namespace
+
+void bind_tiles(py::module_& m)
+{
+  // The tool's errors (unreadable files, requests that cannot be met) as Python's.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try
+    {
+      if(p)
+        std::rethrow_exception(p);
+    }
+    catch(const T::Io_error& e)
+    {
+      PyErr_SetString(PyExc_OSError, e.what());
+    }
+  });
+  m.def("_plan_tiles", &plan_tiles, py::arg("input"), py::arg("dir"), py::arg("tile_points"), py::arg("k"),
+        py::arg("peer_window"), py::arg("iterations"),
+        "Cuts the PLY file `input` into tiles and writes their files into `dir` (the first step of "
+        "smooth_tiled()); returns the plan as a dict.");
+  m.def("_assemble_tiles", &assemble_tiles, py::arg("dir"), py::arg("plan"), py::arg("output"), py::arg("binary"),
+        "Writes the PLY file `output` from the tiles' result files in `dir` (the last step of smooth_tiled()).");
+}
+
+} // namespace python
+} // namespace Nonlocal_smoothing
+} // namespace CGAL
