@@ -32,6 +32,7 @@ namespace Nonlocal_smoothing {
 class Tiling
 {
 public:
+  /// A point: x, y, z.
   typedef std::array<double, 3> Point;
 
   /// The stride of the sample of `n` points: every point up to 2^20 points, then 2^20 points at most.
