@@ -127,7 +127,8 @@ Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, 
    function measures it on the whole cloud), the default window \f$5K\f$, and 2 iterations. Each
    tile's core points get the tile's result.
 
-   A point sees the same neighbourhoods as in one run of the whole cloud with these parameters.
+   A point sees the same neighbourhoods as in one run of the whole cloud with these parameters (all
+   points whose window and patches are no wider than those percentiles, at least 99% of them).
    The result is not bitwise that run's: the noise level, the median radius and the residual
    statistics are measured per tile, and the orientation of the frames propagates within each tile,
    so a core point may differ from the single run where these differ; the manual gives the measured
@@ -147,7 +148,7 @@ Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, 
             per-iteration statistics are those of the tiles and are not returned.
 
    \throws std::invalid_argument on the paper's variant (its similar patches are searched over the
-           whole cloud, so it has no bounded reach), `tile_points` below 2 (peer window + 1), a tile
+           whole cloud, so it has no bounded reach), `tile_points` below twice the peer window + 1, a tile
            whose points cannot be smoothed (the message names it), and the errors of
            `nonlocal_position_smooth_point_set()`. The points are then left unchanged.
 */
