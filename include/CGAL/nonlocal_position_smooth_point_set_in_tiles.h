@@ -127,8 +127,9 @@ Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, 
    function measures it on the whole cloud), the default window \f$5K\f$, and 2 iterations. Each
    tile's core points get the tile's result.
 
-   A point sees the same neighbourhoods as in one run of the whole cloud with these parameters (all
-   points whose window and patches are no wider than those percentiles, at least 99% of them).
+   A point sees the same neighbourhoods as in one run of the whole cloud with these parameters (every
+   point whose window and nearby patches are no wider than those percentiles: about 99% of the
+   points where the density is like that of the measured tile).
    The result is not bitwise that run's: the noise level, the median radius and the residual
    statistics are measured per tile, and the orientation of the frames propagates within each tile,
    so a core point may differ from the single run where these differ; the manual gives the measured
