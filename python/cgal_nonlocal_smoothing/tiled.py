@@ -72,12 +72,12 @@ def smooth_tiled(input_path, output_path, *, client=None, tile_points=1_000_000,
         raise ValueError("tile_points must be an integer of at least 2")
     if iterations is None:
         iterations = 2  # CGAL::Nonlocal_smoothing::default_number_of_iterations(Variant::IMPROVED)
-    own_cluster = None
+    own_cluster = own_client = None
     if client is None:
         own_cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0")
-        client = Client(own_cluster)
+        client = own_client = Client(own_cluster)
     elif isinstance(client, str):
-        client = Client(client)
+        client = own_client = Client(client)
     scratch = tempfile.mkdtemp(prefix="." + os.path.basename(output_path) + ".nonlocal-tiles-",
                                dir=os.path.dirname(output_path))
     try:
@@ -99,8 +99,9 @@ def smooth_tiled(input_path, output_path, *, client=None, tile_points=1_000_000,
         _assemble_tiles(scratch, plan, output_path, plan["binary_input"] if binary is None else bool(binary))
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
+        if own_client is not None:
+            own_client.close()
         if own_cluster is not None:
-            client.close()
             own_cluster.close()
     n = plan["points"]
     return {"points": n, "tiles": tiles, "points_in_halos": sum(plan["reach"]) - n, "k": plan["k"],
