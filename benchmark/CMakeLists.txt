@@ -38,6 +38,11 @@ target_link_libraries(nonlocal_speed_benchmark PRIVATE nonlocal_smoothing_option
 target_include_directories(nonlocal_speed_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(nonlocal_speed_benchmark PRIVATE NONLOCAL_MESH_DIR="${NONLOCAL_MESH_DIR}")
 
+# A run in tiles against the single run (benchmark/README.md, "Runs in tiles").
+add_executable(nonlocal_tiled_vs_single tiled_vs_single.cpp)
+target_link_libraries(nonlocal_tiled_vs_single PRIVATE nonlocal_support)
+target_compile_definitions(nonlocal_tiled_vs_single PRIVATE NONLOCAL_MESH_DIR="${NONLOCAL_MESH_DIR}")
+
 # The input of benchmark/run_tiled.sh.
 add_executable(make_noisy_ply make_noisy_ply.cpp)
 target_link_libraries(make_noisy_ply PRIVATE nonlocal_support)
