@@ -154,10 +154,65 @@ static void small_patch_noise_correction()
   }
 }
 
+// A reweighting that leaves about six points with weight must not interpolate them: the centre and
+// its 7 nearest points alternate at +-8 sigma, 20 points lie on another sheet 20 sigma away, and
+// only a cluster of 6 points far from the centre (where the reweighting starts) lies within the
+// weights' width, on a curved cap. A 6-unknown fit through them extrapolates the cap to the
+// centre (-7.1 sigma here); the guard (`Sheet_weights::min_effective_points`) fits a plane instead,
+// whose height at the centre stays within 2.5 sigmas (-1.7 sigma here).
+static void reweighting_never_rests_a_quadric_on_six_points()
+{
+  const double s = 0.1;
+  std::vector<Eigen::Vector3d> p;
+  p.push_back(Eigen::Vector3d(0., 0., 8. * s));
+  for(int a = 0; a < 7; ++a)
+  {
+    const double phi = 2. * M_PI * double(a) / 7.;
+    p.push_back(Eigen::Vector3d(0.3 * std::cos(phi), 0.3 * std::sin(phi), (a % 2 ? 8. : -8.) * s));
+  }
+  for(int a = 0; a < 6; ++a)
+  {
+    const double phi = 2. * M_PI * double(a) / 6. + 0.2 * double(a % 2);
+    const double r = a % 2 ? 0.3 : 0.15;
+    const double u = 2.2 + r * std::cos(phi), v = 2.2 + r * std::sin(phi);
+    const double g = (u - 2.2) * (u - 2.2) + (v - 2.2) * (v - 2.2) - 0.1;
+    p.push_back(Eigen::Vector3d(u, v, 5. * s * g));
+  }
+  for(int a = 0; a < 20; ++a)
+  {
+    const double phi = 2. * M_PI * double(a) / 20.;
+    p.push_back(Eigen::Vector3d(1.5 * std::cos(phi), 1.5 * std::sin(phi), 20. * s));
+  }
+  NL::Oriented_frame f;
+  f.mean = Eigen::Vector3d::Zero();
+  f.normal = Eigen::Vector3d::UnitZ();
+  f.tangent1 = Eigen::Vector3d::UnitX();
+  f.tangent2 = Eigen::Vector3d::UnitY();
+  // The reweighting starts from the plane of the patch's first `core` rows: here the cluster.
+  std::vector<NL::Index> rows;
+  for(std::size_t i = 8; i < 14; ++i)
+    rows.push_back(NL::Index(i));
+  for(std::size_t i = 0; i < p.size(); ++i)
+    if(i < 8 || i >= 14)
+      rows.push_back(NL::Index(i));
+  NL::Sheet_weights sheet;
+  sheet.sigma = s;
+  sheet.core = 6;
+  const NL::Height_fit fit = NL::fit_height(p, rows.data(), rows.data() + rows.size(), 0, f, 1., sheet);
+  NL_CHECK(std::isfinite(fit.fitted_height));
+  NL_CHECK(std::abs(fit.fitted_height) < 2.5 * s);
+  // Without the guard (a minimum of 0 effective points) the same patch gets the quadric through
+  // the cluster: this is the failure the guard exists for.
+  sheet.min_effective_points = 0.;
+  const NL::Height_fit unguarded = NL::fit_height(p, rows.data(), rows.data() + rows.size(), 0, f, 1., sheet);
+  NL_CHECK(std::abs(unguarded.fitted_height) > 5. * s);
+}
+
 int main()
 {
   sheet_fit_keeps_to_the_centres_plane();
   tilt_turns_the_frame_to_the_plane();
+  reweighting_never_rests_a_quadric_on_six_points();
   rows_sorted_by_distance();
   small_patch_noise_correction();
   return nonlocal_test_result();

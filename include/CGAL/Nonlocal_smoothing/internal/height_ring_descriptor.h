@@ -55,6 +55,9 @@ struct Sheet_weights
   double tau_in_sigmas = 2.;
   unsigned int core = 8;
   unsigned int rounds = 2;
+  // The fewest points, counted by Kish's effective number, that a reweighted quadric may rest on;
+  // below, the round fits a plane (3 unknowns). 9 = the quadric's 6 unknowns + 3.
+  double min_effective_points = 9.;
 };
 
 namespace height_fit_detail {
@@ -118,19 +121,47 @@ inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const I
   const double inv_tau2 = robust ? 1. / (2. * tau * tau) : 0.;
   const unsigned int rounds = robust ? (std::max)(sheet.rounds, 1u) : 1u;
   double ssr = 0., sw = 0.;
+  static thread_local std::vector<double> weights;
+  weights.assign(n, 1.);
   for(unsigned int round = 0; round < rounds; ++round)
   {
+    double sum_w = 0., sum_w2 = 0.;
+    if(robust)
+    {
+      for(std::size_t k = 0; k < n; ++k)
+      {
+        const double r = uvh[k].z() - coef.dot(quadric_row(uvh[k].x(), uvh[k].y()));
+        weights[k] = std::exp(-r * r * inv_tau2);
+        sum_w += weights[k];
+        sum_w2 += weights[k] * weights[k];
+      }
+    }
+    // The reweighting can leave too few points with weight to determine a quadric (most of the
+    // patch far from the current fit): six unknowns fitted to about six points interpolate them and
+    // put an arbitrary height at the centre (a point was thrown ten radii away). Below
+    // `min_effective_points` (Kish's count (sum w)^2 / sum w^2) the round fits a plane instead.
+    if(robust && sum_w * sum_w < sheet.min_effective_points * sum_w2)
+    {
+      Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+      for(std::size_t k = 0; k < n; ++k)
+      {
+        const Eigen::Vector3d row(1., uvh[k].x(), uvh[k].y());
+        ata.noalias() += weights[k] * row * row.transpose();
+        atb += (weights[k] * uvh[k].z()) * row;
+      }
+      ata.diagonal().array() += 1e-14 * (ata.trace() + 1.);
+      const Eigen::Vector3d plane = ata.ldlt().solve(atb);
+      coef.setZero();
+      coef[0] = plane[0]; coef[1] = plane[1]; coef[2] = plane[2];
+      continue;
+    }
     Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
     for(std::size_t k = 0; k < n; ++k)
     {
       const Eigen::Matrix<double, 6, 1> row = quadric_row(uvh[k].x(), uvh[k].y());
-      double w = 1.;
-      if(robust)
-      {
-        const double r = uvh[k].z() - coef.dot(row);
-        w = std::exp(-r * r * inv_tau2);
-      }
+      const double w = weights[k];
       ata.noalias() += w * row * row.transpose();
       atb += (w * uvh[k].z()) * row;
     }
