@@ -69,12 +69,23 @@ inline Eigen::Matrix<double, 6, 1> quadric_row(double u, double v)
   return row;
 }
 
+// The plane h = a + b u + c v of the normal equations (ata, atb), regularised like the quadric's,
+// as quadric coefficients (no curvature terms).
+inline Eigen::Matrix<double, 6, 1> plane_coefficients(Eigen::Matrix3d ata, const Eigen::Vector3d& atb)
+{
+  ata.diagonal().array() += 1e-14 * (ata.trace() + 1.);
+  Eigen::Matrix<double, 6, 1> coef = Eigen::Matrix<double, 6, 1>::Zero();
+  coef.head<3>() = ata.ldlt().solve(atb);
+  return coef;
+}
+
 } // namespace height_fit_detail
 
 inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const Index* begin, const Index* end,
                              Index centre, const Oriented_frame& f, double scale,
                              const Sheet_weights& sheet = Sheet_weights())
 {
+  using height_fit_detail::plane_coefficients;
   using height_fit_detail::quadric_row;
   Height_fit fit;
   const Eigen::Vector3d& p = points[centre];
@@ -114,56 +125,39 @@ inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const I
       ata.noalias() += row * row.transpose();
       atb += uvh[k].z() * row;
     }
-    ata.diagonal().array() += 1e-14 * (ata.trace() + 1.);
-    const Eigen::Vector3d plane = ata.ldlt().solve(atb);
-    coef[0] = plane[0]; coef[1] = plane[1]; coef[2] = plane[2];
+    coef = plane_coefficients(ata, atb);
   }
   const double inv_tau2 = robust ? 1. / (2. * tau * tau) : 0.;
   const unsigned int rounds = robust ? (std::max)(sheet.rounds, 1u) : 1u;
   double ssr = 0., sw = 0.;
-  static thread_local std::vector<double> weights;
-  weights.assign(n, 1.);
   for(unsigned int round = 0; round < rounds; ++round)
   {
+    Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
     double sum_w = 0., sum_w2 = 0.;
-    if(robust)
+    for(std::size_t k = 0; k < n; ++k)
     {
-      for(std::size_t k = 0; k < n; ++k)
+      const Eigen::Matrix<double, 6, 1> row = quadric_row(uvh[k].x(), uvh[k].y());
+      double w = 1.;
+      if(robust)
       {
-        const double r = uvh[k].z() - coef.dot(quadric_row(uvh[k].x(), uvh[k].y()));
-        weights[k] = std::exp(-r * r * inv_tau2);
-        sum_w += weights[k];
-        sum_w2 += weights[k] * weights[k];
+        const double r = uvh[k].z() - coef.dot(row);
+        w = std::exp(-r * r * inv_tau2);
       }
+      ata.noalias() += w * row * row.transpose();
+      atb += (w * uvh[k].z()) * row;
+      sum_w += w;
+      sum_w2 += w * w;
     }
     // The reweighting can leave too few points with weight to determine a quadric (most of the
     // patch far from the current fit): six unknowns fitted to about six points interpolate them and
     // put an arbitrary height at the centre (a point was thrown ten radii away). Below
-    // `min_effective_points` (Kish's count (sum w)^2 / sum w^2) the round fits a plane instead.
+    // `min_effective_points` (Kish's count (sum w)^2 / sum w^2) the round fits a plane instead,
+    // whose normal equations are the leading 3 x 3 block of the quadric's.
     if(robust && sum_w * sum_w < sheet.min_effective_points * sum_w2)
     {
-      Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-      Eigen::Vector3d atb = Eigen::Vector3d::Zero();
-      for(std::size_t k = 0; k < n; ++k)
-      {
-        const Eigen::Vector3d row(1., uvh[k].x(), uvh[k].y());
-        ata.noalias() += weights[k] * row * row.transpose();
-        atb += (weights[k] * uvh[k].z()) * row;
-      }
-      ata.diagonal().array() += 1e-14 * (ata.trace() + 1.);
-      const Eigen::Vector3d plane = ata.ldlt().solve(atb);
-      coef.setZero();
-      coef[0] = plane[0]; coef[1] = plane[1]; coef[2] = plane[2];
+      coef = plane_coefficients(ata.topLeftCorner<3, 3>(), atb.head<3>());
       continue;
-    }
-    Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
-    for(std::size_t k = 0; k < n; ++k)
-    {
-      const Eigen::Matrix<double, 6, 1> row = quadric_row(uvh[k].x(), uvh[k].y());
-      const double w = weights[k];
-      ata.noalias() += w * row * row.transpose();
-      atb += (w * uvh[k].z()) * row;
     }
     ata.diagonal().array() += 1e-14 * (ata.trace() + 1.);
     coef = ata.ldlt().solve(atb);
