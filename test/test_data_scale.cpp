@@ -61,6 +61,33 @@ int main()
     NL_CHECK_CLOSE(t.noise_to_spacing(), s.noise_to_spacing(), 1e-6);
   }
 
+  // On noise balls the ratio is measured where the 8-point pilot saturates: within 10% of the
+  // truth from 0.5 to 3 spacings (read 0.47 / 0.94 / 1.89 / 2.81), invariant under a similarity;
+  // with a ball cap of 100 points (twice the table's K of a 10k cloud) the rule keeps the sheet
+  // fits at 0.5 and 1 and drops them at 3.
+  for(double ratio : {0.5, 1.0, 2.0, 3.0})
+  {
+    const double h = 0.01;
+    const std::vector<Eigen::Vector3d> p = noisy_grid(100, h, ratio * h, 13);
+    const NL::Neighbor_index index(p);
+    NL::Noise_ball wide;
+    wide.k_cap = 600;
+    const NL::Data_scale s = NL::estimate_data_scale_on_noise_balls(p, index, wide);
+    std::cout << "noise balls, noise / spacing " << ratio << ": sigma " << s.sigma << ", spacing " << s.spacing
+              << ", ratio " << s.noise_to_spacing() << std::endl;
+    NL_CHECK_CLOSE(s.noise_to_spacing(), ratio, 0.1);
+    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(-1.1, Eigen::Vector3d(3., 1., -2.).normalized()).toRotationMatrix();
+    std::vector<Eigen::Vector3d> q = p;
+    for(Eigen::Vector3d& x : q) x = 0.2 * (rotation * x) + Eigen::Vector3d(-4., 1., 9.);
+    const NL::Neighbor_index qindex(q);
+    NL_CHECK_CLOSE(NL::estimate_data_scale_on_noise_balls(q, qindex, wide).noise_to_spacing(), s.noise_to_spacing(), 1e-6);
+    const bool pay = NL::sheet_fits_pay(p, index, 50);
+    std::cout << "  sheet fits pay (ball cap 100): " << pay << std::endl;
+    if(ratio != 2.0) // 2 is close to the rule's 1.8 (read 1.89 here)
+      NL_CHECK(pay == (ratio < NL::Sheet_rule().high_noise_ratio));
+  }
+  NL_CHECK(NL::sheet_fits_pay(noisy_grid(4, 1., 0.1, 1))); // too few points to measure: the default
+
   // The rule: K = k_slope rho^2, clamped, non-decreasing.
   const NL::Scale_rule rule;
   NL_CHECK(rule.patch_size(0.) == rule.k_min);

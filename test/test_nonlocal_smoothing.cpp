@@ -422,6 +422,7 @@ static void variants_and_their_parameters()
   std::cout << "  noise / spacing " << scale.noise_to_spacing() << ", K " << st.number_of_neighbors << std::endl;
   NL_CHECK(st.variant == NL::Variant::IMPROVED && st.iterations_done == 2 && st.number_of_neighbors == k);
   NL_CHECK(st.peer_window_size == 5 * k && st.similarity_threshold == 0.);
+  NL_CHECK(st.sheet_following_fits); // noise below the spacing
 
   // The same neighbourhood given explicitly gives the same result.
   std::vector<Point> b = pts;
@@ -461,6 +462,8 @@ static void variants_and_their_parameters()
   rejected(NLP::descriptor_frame(NL::Descriptor_frame::INPUT_AXES), "descriptor_frame");
   rejected(NLP::combine(NLP::variant(NL::Variant::IMPROVED), NLP::similarity_threshold(0.01)), "similarity_threshold");
   rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::peer_window_size(200u)), "peer_window_size");
+  rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::sheet_following(NL::Sheet_following::ALWAYS)),
+           "sheet_following");
   rejected(NLP::combine(NLP::number_of_neighbors(30u), NLP::peer_window_size(29u)), "peer_window_size");
   rejected(NLP::variant(NL::Variant(7)), "variant");
   rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::similarity_threshold(0.)), "similarity_threshold");
@@ -470,8 +473,43 @@ static void variants_and_their_parameters()
                         NLP::iteration_scheme(NL::Iteration_scheme(5))), "iteration_scheme");
 }
 
+// The sheet-following fits, chosen from the data: kept where the noise is below the spacing,
+// dropped (with the paper's table for K) where it is well above it; forced either way on demand, a
+// forced choice being what the data would give for the same cloud.
+static void sheet_following_from_the_data()
+{
+  std::cout << "-- sheet-following fits" << std::endl;
+  for(double ratio : {0.5, 3.})
+  {
+    std::mt19937 rng(21);
+    std::normal_distribution<double> g;
+    std::vector<Point> pts;
+    for(int i = 0; i < 100; ++i)
+      for(int j = 0; j < 100; ++j)
+        pts.push_back(Point(0.01 * i, 0.01 * j, 0.01 * ratio * g(rng)));
+    std::vector<Point> a = pts;
+    const NL::Statistics st = CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(a);
+    std::cout << "  noise / spacing " << ratio << ": sheet fits " << st.sheet_following_fits << ", K "
+              << st.number_of_neighbors << std::endl;
+    const bool low = ratio < 1.;
+    NL_CHECK(st.sheet_following_fits == low);
+    if(!low)
+      NL_CHECK(st.number_of_neighbors == NL::default_number_of_neighbors(pts.size()));
+    std::vector<Point> b = pts;
+    CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(
+      b, NLP::sheet_following(low ? NL::Sheet_following::ALWAYS : NL::Sheet_following::NEVER));
+    NL_CHECK(max_distance(a, b) == 0.);
+    std::vector<Point> c = pts;
+    const NL::Statistics sc = CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(
+      c, NLP::combine(NLP::number_of_neighbors(unsigned(st.number_of_neighbors)),
+                      NLP::sheet_following(low ? NL::Sheet_following::NEVER : NL::Sheet_following::ALWAYS)));
+    NL_CHECK(sc.sheet_following_fits == !low && max_distance(a, c) > 0.);
+  }
+}
+
 int main()
 {
+  sheet_following_from_the_data();
   quality_and_statistics();
   schemes_and_cap();
   variants_and_their_parameters();

@@ -123,7 +123,8 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
                              `CGAL::Nonlocal_smoothing::parameters::number_of_neighbors()`}
        \cgalParamType{unsigned int}
        \cgalParamDefault{improved variant: from the data, \f$K = 100\,(\sigma/s)^2\f$ with \f$\sigma\f$ the
-                         measured noise and \f$s\f$ the measured spacing, clamped to \f$[12, K_{\mathrm{table}}]\f$
+                         measured noise and \f$s\f$ the measured spacing, clamped to \f$[12, K_{\mathrm{table}}]\f$,
+                         or \f$K_{\mathrm{table}}\f$ where the fits do not follow the sheets (see `sheet_following`)
                          (`Statistics::number_of_neighbors` reports the value used); paper's variant:
                          \f$K_{\mathrm{table}}\f$ = `CGAL::Nonlocal_smoothing::default_number_of_neighbors()` of the number
                          of distinct points: 50 below 20k points, 80 below 40k, 100 below 80k, 120 above (the paper's guidance)}
@@ -151,6 +152,14 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
        \cgalParamDefault{`CGAL::Nonlocal_smoothing::default_peer_window_size()`: \f$5K\f$, of the \f$K\f$ in use
                          (given or chosen from the data)}
        \cgalParamExtra{At least \f$K\f$; memory and time grow linearly with it.}
+     \cgalParamNEnd
+     \cgalParamNBegin{sheet_following}
+       \cgalParamDescription{improved variant only: whether the quadric fits follow each point's own sheet,
+                             so that the two sides of a wall thinner than the patch stay apart;
+                             `CGAL::Nonlocal_smoothing::parameters::sheet_following()`}
+       \cgalParamType{`CGAL::Nonlocal_smoothing::Sheet_following`}
+       \cgalParamDefault{`Sheet_following::FROM_DATA`: they do, unless the noise measured on the cloud is above
+                         1.8 point spacings (`Statistics::sheet_following_fits` reports the choice)}
      \cgalParamNEnd
      \cgalParamNBegin{similarity_threshold}
        \cgalParamDescription{paper's variant only: the threshold \f$\theta\f$ on the Euclidean distance between
@@ -248,9 +257,17 @@ nonlocal_position_smooth_point_set(PointRange& points,
 
   // A default K is measured on the cloud (improved variant) or read from the paper's table; a cloud
   // must have more points than that table's K either way.
+  // The improved variant's fits follow each point's sheet unless the noise is well above the
+  // spacing (or as given).
   const bool k_given = !parameters::is_default_parameter<NamedParameters, NLnp::number_of_neighbors_t>::value;
+  const Nonlocal_smoothing::Sheet_following sheet_following =
+    choose_parameter(get_parameter(np, NLnp::sheet_following), Nonlocal_smoothing::Sheet_following::FROM_DATA);
+  const bool sheet_fits = variant == Variant::IMPROVED &&
+                          (sheet_following == Nonlocal_smoothing::Sheet_following::FROM_DATA
+                             ? NL::sheet_fits_pay(positions)
+                             : sheet_following == Nonlocal_smoothing::Sheet_following::ALWAYS);
   const unsigned int k = k_given ? choose_parameter(get_parameter(np, NLnp::number_of_neighbors), 0u)
-                                 : NL::default_patch_size<ConcurrencyTag>(variant, positions);
+                                 : NL::default_patch_size<ConcurrencyTag>(variant, sheet_fits, positions);
   const unsigned int minimum_k = k_given ? k : Nonlocal_smoothing::default_number_of_neighbors(n);
   const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
                                                          typename Kernel::FT(0)));
@@ -300,6 +317,9 @@ nonlocal_position_smooth_point_set(PointRange& points,
   else
   {
     improved.k = k;
+    if(!sheet_fits)
+      improved.sheet.tau_in_sigmas = 0.;
+    stats.sheet_following_fits = sheet_fits;
     improved.radius = frame.to_normalized_length(radius);
     improved.iterations = iterations;
     stats.peer_window_size = improved.window;

@@ -40,7 +40,9 @@ inline auto tile_parameters(const Tile_settings& s, double radius, const std::fu
   return CGAL::Nonlocal_smoothing::parameters::combine(
            CGAL::parameters::number_of_iterations(s.iterations).neighbor_radius(radius).callback(callback),
            CGAL::Nonlocal_smoothing::parameters::number_of_neighbors(s.k),
-           CGAL::Nonlocal_smoothing::parameters::peer_window_size(s.window));
+           CGAL::Nonlocal_smoothing::parameters::peer_window_size(s.window),
+           CGAL::Nonlocal_smoothing::parameters::sheet_following(s.sheet_fits ? Sheet_following::ALWAYS
+                                                                             : Sheet_following::NEVER));
 }
 
 // Smooths one tile (its core and halo points, in input order) with the shared settings; the error
@@ -85,23 +87,27 @@ inline double neighbor_radius_quantile(const Neighbor_index& index, const std::v
 }
 
 // The settings of a run in tiles of a cloud of `n` points, measured on `sample` (the core points of
-// one tile, in the input's units): the improved variant's default K from its pilot on that tile (as
-// the public function measures it on the whole cloud, with the paper's table for n points as the
-// upper bound), the default window 5K, and the halo of `tile_halo_width()` at the measured window
-// and patch radii. `k` or `window` 0 means the default.
+// one tile, in the input's units): whether the fits follow the sheets and the improved variant's
+// default K from its pilot on that tile (as the public function measures them on the whole cloud,
+// with the paper's table for n points), the default window 5K, and the halo of `tile_halo_width()`
+// at the measured window and patch radii. `k` or `window` 0 means the default.
 template <typename ConcurrencyTag>
 Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, std::size_t n, unsigned int k,
-                                    unsigned int window, unsigned int iterations)
+                                    unsigned int window, unsigned int iterations,
+                                    Sheet_following sheet_following = Sheet_following::FROM_DATA)
 {
   const Normalized_frame frame(sample.begin(), sample.end(), CGAL::Identity_property_map<Eigen::Vector3d>());
   const std::vector<Eigen::Vector3d> positions = distinct_positions(frame.points()).points;
+  const Neighbor_index index(positions);
+  const unsigned int table_k = CGAL::Nonlocal_smoothing::default_number_of_neighbors(n);
   Tile_settings s;
+  s.sheet_fits = sheet_following == Sheet_following::FROM_DATA ? sheet_fits_pay(positions, index, table_k)
+                                                                : sheet_following == Sheet_following::ALWAYS;
   s.k = k != 0 ? k
-               : (std::min)(Scale_rule().patch_size(estimate_data_scale<ConcurrencyTag>(positions).noise_to_spacing()),
-                            CGAL::Nonlocal_smoothing::default_number_of_neighbors(n));
+        : !s.sheet_fits ? table_k
+        : (std::min)(Scale_rule().patch_size(estimate_data_scale<ConcurrencyTag>(positions).noise_to_spacing()), table_k);
   s.window = window != 0 ? window : CGAL::Nonlocal_smoothing::default_peer_window_size(s.k);
   s.iterations = iterations;
-  const Neighbor_index index(positions);
   s.window_radius = frame.to_input_length(neighbor_radius_quantile(index, positions, s.window));
   s.patch_radius = frame.to_input_length(neighbor_radius_quantile(index, positions, s.k));
   s.halo = tile_halo_width(s.window_radius, s.patch_radius, s.iterations);
@@ -181,6 +187,8 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
   const PointMap point_map = NP_helper::get_point_map(points, np);
   const unsigned int k = choose_parameter(get_parameter(np, NLnp::number_of_neighbors), 0u);
   const unsigned int window = choose_parameter(get_parameter(np, NLnp::peer_window_size), 0u);
+  const Nonlocal_smoothing::Sheet_following sheet_following =
+    choose_parameter(get_parameter(np, NLnp::sheet_following), Nonlocal_smoothing::Sheet_following::FROM_DATA);
   const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
                                                    Nonlocal_smoothing::default_number_of_iterations(variant));
   const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
@@ -209,7 +217,7 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
   const NL::Tile_settings settings = NL::measure_tile_settings<ConcurrencyTag>(
     NL::largest_core([&coords](const auto& f) { std::for_each(coords.begin(), coords.end(), f); },
                      Tiling(sample, stride, tile_points, 0.)),
-    n, k, window, iterations);
+    n, k, window, iterations, sheet_following);
   if(tile_points < 2 * std::size_t(settings.window + 1))
     throw std::invalid_argument(who + "tile_points must be at least twice the peer window + 1 (" +
                                 std::to_string(2 * std::size_t(settings.window + 1)) + ")");
@@ -228,6 +236,7 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
   stats.number_of_points = n;
   stats.number_of_neighbors = settings.k;
   stats.peer_window_size = settings.window;
+  stats.sheet_following_fits = settings.sheet_fits;
   stats.number_of_tiles = tiling.size();
   stats.points_in_halos = total - n;
 

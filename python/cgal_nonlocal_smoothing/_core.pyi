@@ -35,6 +35,7 @@ class Statistics(TypedDict):
     number_of_distinct_points: int
     number_of_neighbors: int
     peer_window_size: int
+    sheet_following_fits: bool
     similarity_threshold: float
     bounding_box_diagonal: float
     iterations_done: int
@@ -54,6 +55,7 @@ def smooth(
     iterations: Optional[int] = None,
     radius: Optional[float] = None,
     peer_window: Optional[int] = None,
+    sheet_fits: Optional[Literal["auto", "always", "never"]] = None,
     theta: Optional[float] = None,
     scheme: Optional[Literal[1, 2]] = None,
     max_similar: Optional[int] = None,
@@ -71,6 +73,7 @@ def smooth(
     iterations: Optional[int] = None,
     radius: Optional[float] = None,
     peer_window: Optional[int] = None,
+    sheet_fits: Optional[Literal["auto", "always", "never"]] = None,
     theta: Optional[float] = None,
     scheme: Optional[Literal[1, 2]] = None,
     max_similar: Optional[int] = None,

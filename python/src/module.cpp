@@ -107,6 +107,20 @@ std::optional<Descriptor_frame> parse_descriptor_frame(const py::object& value)
   throw py::value_error("smooth: descriptor_frame must be 'principal_axes' or 'input_axes', got '" + *v + "'");
 }
 
+std::optional<Sheet_following> parse_sheet_fits(const py::object& value)
+{
+  const std::optional<std::string> v = optional_string(value, "sheet_fits");
+  if(!v)
+    return std::nullopt;
+  if(*v == "auto")
+    return Sheet_following::FROM_DATA;
+  if(*v == "always")
+    return Sheet_following::ALWAYS;
+  if(*v == "never")
+    return Sheet_following::NEVER;
+  throw py::value_error("smooth: sheet_fits must be 'auto', 'always' or 'never', got '" + *v + "'");
+}
+
 std::optional<int> parse_scheme(const py::object& value)
 {
   const std::optional<py::int_> i = optional_index(value, "scheme");
@@ -140,6 +154,7 @@ py::dict to_dict(const Statistics& s)
   return py::dict("variant"_a = variant_name(s.variant), "number_of_points"_a = s.number_of_points,
                   "number_of_distinct_points"_a = s.number_of_distinct_points,
                   "number_of_neighbors"_a = s.number_of_neighbors, "peer_window_size"_a = s.peer_window_size,
+                  "sheet_following_fits"_a = s.sheet_following_fits,
                   "similarity_threshold"_a = s.similarity_threshold,
                   "bounding_box_diagonal"_a = s.bounding_box_diagonal, "iterations_done"_a = s.iterations_done,
                   "interrupted"_a = s.interrupted, "mean_displacement"_a = s.mean_displacement,
@@ -181,7 +196,7 @@ Statistics smooth_rows_of(const Rows& rows, const Request& request, const std::f
 
 py::object smooth(const py::object& points, const py::object& variant, const py::object& k,
                   const py::object& iterations, const py::object& radius, const py::object& peer_window,
-                  const py::object& theta, const py::object& scheme, const py::object& max_similar,
+                  const py::object& sheet_fits, const py::object& theta, const py::object& scheme, const py::object& max_similar,
                   const py::object& descriptor_frame, const py::object& threads, const py::object& progress,
                   bool return_statistics)
 {
@@ -191,6 +206,7 @@ py::object smooth(const py::object& points, const py::object& variant, const py:
   r.number_of_iterations = optional_integer<unsigned int>(iterations, "iterations", "number_of_iterations");
   r.neighbor_radius = optional_number(radius, "radius");
   r.peer_window_size = optional_integer<unsigned int>(peer_window, "peer_window", "peer_window_size");
+  r.sheet_following = parse_sheet_fits(sheet_fits);
   r.similarity_threshold = optional_number(theta, "theta");
   r.iteration_scheme = parse_scheme(scheme);
   r.maximum_similar_patches = optional_integer<std::size_t>(max_similar, "max_similar", "maximum_similar_patches");
@@ -224,7 +240,7 @@ py::object smooth(const py::object& points, const py::object& variant, const py:
   return std::move(result);
 }
 
-const char* smooth_doc = R"doc(smooth(points, *, variant="default", k=None, iterations=None, radius=None, peer_window=None, theta=None, scheme=None, max_similar=None, descriptor_frame=None, threads=None, progress=None, return_statistics=False)
+const char* smooth_doc = R"doc(smooth(points, *, variant="default", k=None, iterations=None, radius=None, peer_window=None, sheet_fits=None, theta=None, scheme=None, max_similar=None, descriptor_frame=None, threads=None, progress=None, return_statistics=False)
 
 Remove noise from a 3D point cloud while keeping its sharp features, with
 CGAL::nonlocal_position_smooth_point_set(); returns the smoothed points.
@@ -249,6 +265,10 @@ radius : float, optional
     Default 0 (no limit).
 peer_window : int, optional
     Improved variant only: peer_window_size (>= K). Default 5K.
+sheet_fits : {"auto", "always", "never"}, optional
+    Improved variant only: sheet_following, whether the fits follow each
+    point's own sheet (keeping thin walls apart). Default "auto": they do
+    unless the measured noise is above 1.8 point spacings.
 theta : float, optional
     Paper's variant only: similarity_threshold (> 0), in the frame where the
     bounding-box diagonal is 1. Default 0.01.
@@ -306,7 +326,7 @@ PYBIND11_MODULE(_core, m)
   py::register_exception<NLpy::Cancelled>(m, "Cancelled");
   m.def("smooth", &NLpy::smooth, py::arg("points"), py::kw_only(), py::arg("variant") = "default",
         py::arg("k") = py::none(), py::arg("iterations") = py::none(), py::arg("radius") = py::none(),
-        py::arg("peer_window") = py::none(), py::arg("theta") = py::none(), py::arg("scheme") = py::none(),
+        py::arg("peer_window") = py::none(), py::arg("sheet_fits") = py::none(), py::arg("theta") = py::none(), py::arg("scheme") = py::none(),
         py::arg("max_similar") = py::none(), py::arg("descriptor_frame") = py::none(),
         py::arg("threads") = py::none(), py::arg("progress") = py::none(), py::arg("return_statistics") = false,
         NLpy::smooth_doc);

@@ -29,6 +29,7 @@ struct Request
   std::optional<double> neighbor_radius;
   // The improved variant's.
   std::optional<unsigned int> peer_window_size;
+  std::optional<Sheet_following> sheet_following;
   // The paper's. The scheme is kept as its number so that a wrong one reaches the library's check.
   std::optional<double> similarity_threshold;
   std::optional<int> iteration_scheme;

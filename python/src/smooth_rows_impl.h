@@ -92,13 +92,16 @@ Statistics smooth_rows(Scalar* rows, std::size_t n, const Request& r, const std:
       return run(NLP::combine(common, NLP::maximum_similar_patches(*r.maximum_similar_patches)));
     if(r.descriptor_frame)
       return run(NLP::combine(common, NLP::descriptor_frame(*r.descriptor_frame)));
-    return with_optional(r.number_of_neighbors, k, common, [&](const auto& np) {
+    const auto improved = NLP::combine(common, NLP::sheet_following(r.sheet_following.value_or(Sheet_following::FROM_DATA)));
+    return with_optional(r.number_of_neighbors, k, improved, [&](const auto& np) {
       return with_optional(r.peer_window_size, [](unsigned int v) { return NLP::peer_window_size(v); }, np, run);
     });
   }
 
   if(r.peer_window_size)
     return run(NLP::combine(common, NLP::peer_window_size(*r.peer_window_size)));
+  if(r.sheet_following)
+    return run(NLP::combine(common, NLP::sheet_following(*r.sheet_following)));
   // Any int is a value of Iteration_scheme's underlying type; the library rejects unknown ones.
   const auto paper = NLP::combine(
     common,

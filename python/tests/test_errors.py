@@ -88,6 +88,11 @@ def test_the_peer_window_is_rejected_by_the_paper_variant():
                    noisy_cube(200), variant="paper", peer_window=250)
 
 
+def test_the_sheet_fits_are_rejected_by_the_paper_variant():
+    raises_exactly(ValueError, LIB + "sheet_following is a parameter of the improved variant (Variant::IMPROVED) only",
+                   noisy_cube(200), variant="paper", sheet_fits="never")
+
+
 def test_the_other_variant_is_checked_before_the_input():
     # As in C++: the parameter is rejected before the points are read.
     raises_exactly(ValueError, LIB + "similarity_threshold" + PAPER_ONLY, np.zeros((0, 3)), theta=0.01)
@@ -107,6 +112,7 @@ def test_the_other_variant_is_checked_before_the_input():
     (dict(variant="paper", max_similar=2**64), "smooth: max_similar = 18446744073709551616 is out of the range of "
                                                "the C++ parameter maximum_similar_patches, [0, 18446744073709551615]"),
     (dict(threads=0), "smooth: threads must be at least 1 (or None: all cores)"),
+    (dict(sheet_fits="yes"), "smooth: sheet_fits must be 'auto', 'always' or 'never', got 'yes'"),
 ])
 def test_values_that_the_cpp_types_cannot_hold(kwargs, message):
     raises_exactly(ValueError, message, noisy_cube(200), **kwargs)

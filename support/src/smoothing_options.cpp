@@ -113,6 +113,11 @@ double parse_number(const std::string& name, const std::string& text, double min
 
 std::string variant_name(Variant v) { return v == Variant::PAPER ? "paper" : "improved"; }
 
+std::string sheet_following_name(Sheet_following s)
+{
+  return s == Sheet_following::ALWAYS ? "always" : s == Sheet_following::NEVER ? "never" : "auto";
+}
+
 std::string descriptor_frame_name(Descriptor_frame f)
 {
   return f == Descriptor_frame::INPUT_AXES ? "input-axes" : "principal-axes";
@@ -142,7 +147,10 @@ po::options_description improved_variant_options()
   d.add_options()
     ("peer-window", po::value<std::string>()->value_name("W"),
      ("peer patches come from the W nearest points (integer >= K; default " +
-      std::to_string(default_peer_window_size(1)) + "K)").c_str());
+      std::to_string(default_peer_window_size(1)) + "K)").c_str())
+    ("sheet-fits", po::value<std::string>()->value_name("S"),
+     "fits follow each point's own sheet, keeping thin walls apart: auto (the default: unless the "
+     "measured noise is above 1.8 point spacings), always or never");
   return d;
 }
 
@@ -192,6 +200,12 @@ bool set_smoothing_option(Smoothing_options& o, const std::string& name, const s
     o.iterations = static_cast<unsigned int>(parse_unsigned(written, value, 1, max_iterations));
   else if(name == "peer-window")
     o.peer_window = static_cast<unsigned int>(parse_unsigned(written, value, 3, max_peer_window));
+  else if(name == "sheet-fits")
+  {
+    const std::string v = parse_choice(written, value, {"auto", "always", "never"});
+    o.sheet_following = v == "always" ? Sheet_following::ALWAYS : v == "never" ? Sheet_following::NEVER
+                                                                                : Sheet_following::FROM_DATA;
+  }
   else if(name == "theta" || name == "threshold")
     o.threshold = parse_number(written, value, 0, false);
   else if(name == "scheme")
@@ -234,6 +248,8 @@ void check_smoothing_options(const Smoothing_options& o)
   }
   else if(o.peer_window)
     throw Option_error(written("peer-window") + " applies to the improved variant only, not to the paper's");
+  else if(o.sheet_following)
+    throw Option_error(written("sheet-fits") + " applies to the improved variant only, not to the paper's");
   if(o.sequential && o.threads)
     throw Option_error(written("sequential") + " and " + written("threads") + " exclude each other");
   if(o.peer_window && o.neighbors && *o.peer_window < *o.neighbors)

@@ -75,6 +75,8 @@ Tile_outcome smooth_tile_file(const std::string& dir, std::size_t t, const Tile_
   tile_options.neighbors = plan.settings.k;
   tile_options.peer_window = plan.settings.window;
   tile_options.iterations = plan.settings.iterations;
+  tile_options.sheet_following = plan.settings.sheet_fits ? CGAL::Nonlocal_smoothing::Sheet_following::ALWAYS
+                                                          : CGAL::Nonlocal_smoothing::Sheet_following::NEVER;
   Tile_outcome outcome;
   try
   {
@@ -157,6 +159,7 @@ Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string
   report.stats.number_of_distinct_points = n;
   report.stats.number_of_neighbors = plan.settings.k;
   report.stats.peer_window_size = plan.settings.window;
+  report.stats.sheet_following_fits = plan.settings.sheet_fits;
   report.stats.iterations_done = plan.settings.iterations;
   report.stats.number_of_tiles = plan.tiles();
   report.stats.points_in_halos = total - n;

@@ -323,9 +323,15 @@ summary)
   done
   # The improved variant has no threshold or scheme, but a peer window (5K by default).
   run "${SMALL[@]}" --iterations 2 in.xyz default.xyz; expect_rc 0
-  echo "$OUT" | grep -qF "K = 10, peer window = 50, iterations = 2, variant = improved (default)" || fail "default summary: $OUT"
+  echo "$OUT" | grep -qF "K = 10, peer window = 50, sheet fits = yes, iterations = 2, variant = improved (default)" || fail "default summary: $OUT"
   echo "$OUT" | grep -q "theta = \|scheme = " && fail "theta or scheme reported for the improved variant: $OUT"
   echo "$OUT" | grep -qF "mean weighted peers" || fail "improved summary lacks the peer count: $OUT"
+  # The choice of the fits can be forced; the paper's variant has no such fits.
+  run "${SMALL[@]}" --sheet-fits never in.xyz plain.xyz; expect_rc 0
+  echo "$OUT" | grep -qF "sheet fits = no" || fail "--sheet-fits never not reported: $OUT"
+  cmp -s default.xyz plain.xyz && fail "--sheet-fits never gave the result of the default"
+  run "${PAPER[@]}" --sheet-fits always in.xyz paper.xyz; expect_rc 2
+  expect_err "sheet-fits applies to the improved variant only"
   # Repeated points are smoothed once: the summary says how many positions are distinct.
   { cat in.xyz; head -12 in.xyz; } > repeated.xyz
   run "${SMALL[@]}" repeated.xyz repeated_out.xyz; expect_rc 0

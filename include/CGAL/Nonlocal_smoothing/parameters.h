@@ -49,6 +49,23 @@ enum class Variant
 };
 
 /// \ingroup PkgNonlocalSmoothingRef
+/// Whether the improved variant's quadric fits follow each point's own sheet (weights on the
+/// residuals that leave out the other side of a wall thinner than the patch) or fit every patch
+/// point alike.
+enum class Sheet_following
+{
+  /// The default: chosen from the data. The fits follow the sheets unless the noise measured on
+  /// the cloud is well above the point spacing (`doc/design_notes.md`, "Noise above the spacing"):
+  /// there the two sides of a wall cannot be told apart, and weights of the residuals only add
+  /// variance.
+  FROM_DATA,
+  /// Always follow the point's own sheet.
+  ALWAYS,
+  /// Never: the plain least-squares quadric of the whole patch.
+  NEVER
+};
+
+/// \ingroup PkgNonlocalSmoothingRef
 /// The default patch size \f$K\f$ for `n` points, from the paper's guidance (Experimental Setup and
 /// its parameter table): \f$K \in [50, 150]\f$, larger for larger clouds; the table uses 80 around
 /// 30k points, 100 around 50k, 120 above 60k-100k.
@@ -100,6 +117,7 @@ enum maximum_similar_patches_t { maximum_similar_patches };
 enum variant_t { variant };
 enum peer_window_size_t { peer_window_size };
 enum descriptor_frame_t { descriptor_frame };
+enum sheet_following_t { sheet_following };
 
 } // namespace internal_np
 /// \endcond
@@ -168,6 +186,7 @@ CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(maximum_similar_patches)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(variant)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(peer_window_size)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(descriptor_frame)
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(sheet_following)
 /// @}
 
 #undef CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER

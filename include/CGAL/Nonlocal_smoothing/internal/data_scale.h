@@ -60,6 +60,68 @@ Data_scale estimate_data_scale(const std::vector<Eigen::Vector3d>& positions, un
   return scale;
 }
 
+// The noise and the spacing once more, on patches large enough not to saturate. From a noise of
+// about the spacing on, the few nearest points of a point are chosen partly by their height (the
+// points closest to it across the surface), so the pilot above reads too little noise and too
+// large a spacing: a noisy plane of true ratio 1 / 1.5 / 2 / 3 reads 0.66 / 0.72 / 0.73 / 0.75.
+// Here the patch grows until it is a ball of `ball_in_sigmas` noise sigmas in radius (K = pi (c rho)^2
+// points, at most `k_cap`), a fixed point reached in a few rounds from 24 points; the selection by
+// height then only truncates the noise at the ball's radius R, which is corrected for:
+//  - a Gaussian of variance sigma^2 cut by the ball keeps the weight (R^2 - h^2) at height h, so the
+//    plain quadric's RMS residual m satisfies m^2 = sigma^2 (R^2 - 3 sigma^2) / (R^2 - sigma^2);
+//  - the K points of the ball cover the disc pi (R^2 - sigma^2) of the surface, so the spacing is
+//    sqrt(pi (R^2 - sigma^2) / K).
+// R and m are medians over `samples` points at a regular stride. The large patches also take in
+// the shape's structure (thin parts, creases) where it is smaller than the ball: on such clouds the
+// reading is high (doc/design_notes.md, "Noise above the spacing").
+struct Noise_ball
+{
+  double ball_in_sigmas = 4.;
+  unsigned int k_cap = 200;
+  std::size_t samples = 1500;
+  unsigned int rounds = 6;
+};
+
+inline Data_scale estimate_data_scale_on_noise_balls(const std::vector<Eigen::Vector3d>& positions,
+                                                     const Neighbor_index& index, const Noise_ball& ball)
+{
+  constexpr double pi = 3.14159265358979323846;
+  const std::size_t n = positions.size();
+  Data_scale scale;
+  const unsigned int k_min = 24;
+  if(n <= k_min)
+    return scale;
+  const std::size_t samples = (std::min)(ball.samples, n);
+  unsigned int k = k_min;
+  std::vector<Index> row;
+  std::vector<double> residuals(samples), radii(samples);
+  for(unsigned int round = 0; round < ball.rounds; ++round)
+  {
+    row.resize(k);
+    for(std::size_t j = 0; j < samples; ++j)
+    {
+      const Index i = Index((j * n) / samples);
+      const Index m = index.query(i, k, 0., row.data());
+      double r2 = 0.;
+      for(Index q = 0; q < m; ++q)
+        r2 = (std::max)(r2, (positions[row[q]] - positions[i]).squaredNorm());
+      const Oriented_frame f = pca_frame(positions, row.data(), row.data() + m);
+      residuals[j] = fit_height(positions, row.data(), row.data() + m, i, f, std::sqrt(r2)).rms_residual;
+      radii[j] = std::sqrt(r2);
+    }
+    const double m = median_of(residuals), R = median_of(radii);
+    // The smaller root of 3 s^4 - (R^2 + m^2) s^2 + m^2 R^2 = 0 (s = sigma): the one below R / sqrt(3).
+    const double a = R * R + m * m;
+    const double s2 = (a - std::sqrt((std::max)(0., a * a - 12. * m * m * R * R))) / 6.;
+    scale.sigma = std::sqrt(s2);
+    scale.spacing = std::sqrt((std::max)(0., pi * (R * R - s2) / double(k)));
+    const double c_rho = ball.ball_in_sigmas * scale.noise_to_spacing();
+    const double next = std::round(pi * c_rho * c_rho);
+    k = (unsigned int)((std::min)(double((std::min<std::size_t>)(ball.k_cap, n)), (std::max)(double(k_min), next)));
+  }
+  return scale;
+}
+
 // The improved variant's patch size for a cloud of measured noise-to-spacing ratio rho:
 // K = k_slope rho^2, clamped to [k_min, k_max] (the caller also keeps it below the paper's table
 // for the cloud size). K points of spacing s cover a disc of radius s sqrt(K / pi), so the rule
@@ -82,17 +144,49 @@ struct Scale_rule
   }
 };
 
-// The default patch size K on `positions` (distinct, normalised): for the improved variant the
-// rule above on the measured noise-to-spacing ratio, never above the paper's table (so that the
-// smallest cloud accepted by default stays the table's) nor above n - 1; for the paper's variant the
-// paper's table by point count.
+// Whether the improved variant's fits follow each point's own sheet on `positions` (distinct,
+// normalised): unless the noise measured on noise balls is above `high_noise_ratio` spacings. There
+// the two sides of any wall a fit could separate are mixed by the noise itself; the sheet weights
+// then only add variance, and with the 8-point pilot's saturated reading they are about one true
+// sigma wide and follow the noise (CGAL-mesh clouds at 50k points and 1% to 1.5% noise: up to
+// three times the error of plain fits). 1.8: the CGAL-mesh clouds read 2.3 to 3.8 at 1% and 1.5%
+// noise and 1.1 to 1.4 at 0.5%; of the PU-Net training shapes at 10k points, 8 of 34 read more at
+// 3% noise and one at 2% (doc/design_notes.md, "Noise above the spacing"). The balls are capped at
+// twice the paper's K for the cloud size.
+struct Sheet_rule
+{
+  double high_noise_ratio = 1.8;
+};
+
+inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
+                           unsigned int table_k)
+{
+  Noise_ball ball;
+  ball.k_cap = 2 * table_k;
+  return !(estimate_data_scale_on_noise_balls(positions, index, ball).noise_to_spacing() > Sheet_rule().high_noise_ratio);
+}
+
+inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions)
+{
+  if(positions.size() <= 24)
+    return true;
+  const Neighbor_index index(positions);
+  return sheet_fits_pay(positions, index, CGAL::Nonlocal_smoothing::default_number_of_neighbors(positions.size()));
+}
+
+// The default patch size K on `positions` (distinct, normalised): for the improved variant with
+// sheet-following fits the rule above on the measured noise-to-spacing ratio, never above the
+// paper's table (so that the smallest cloud accepted by default stays the table's) nor above n - 1;
+// for the improved variant with plain fits (noise well above the spacing, where a patch radius of
+// 5.6 sigma is more than the table's patch) and for the paper's variant the paper's table by point
+// count.
 template <typename ConcurrencyTag>
-unsigned int default_patch_size(CGAL::Nonlocal_smoothing::Variant variant,
+unsigned int default_patch_size(CGAL::Nonlocal_smoothing::Variant variant, bool sheet_fits,
                                 const std::vector<Eigen::Vector3d>& positions)
 {
   const std::size_t n = positions.size();
   const unsigned int table_k = CGAL::Nonlocal_smoothing::default_number_of_neighbors(n);
-  if(variant != CGAL::Nonlocal_smoothing::Variant::IMPROVED || n <= table_k)
+  if(variant != CGAL::Nonlocal_smoothing::Variant::IMPROVED || !sheet_fits || n <= table_k)
     return table_k;
   const Data_scale scale = estimate_data_scale<ConcurrencyTag>(positions);
   return (std::min)((std::min)(Scale_rule().patch_size(scale.noise_to_spacing()), table_k),

@@ -26,6 +26,7 @@ struct Tile_settings
   unsigned int k = 0;
   unsigned int window = 0;
   unsigned int iterations = 0;
+  bool sheet_fits = true;    // the fits follow each point's sheet (measured once, like K)
   double window_radius = 0.; // the measured 99th percentile of the peer window's radius, input units
   double patch_radius = 0.;  // the same for the patch
   double halo = 0.;      // the halo width, in the input's units

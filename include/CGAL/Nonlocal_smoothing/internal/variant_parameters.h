@@ -44,8 +44,11 @@ void reject_parameters_of_other_variant(CGAL::Nonlocal_smoothing::Variant varian
     reject_if_given<NamedParameters, NLnp::descriptor_frame_t>("descriptor_frame", paper);
   }
   else if(variant == Variant::PAPER)
-    reject_if_given<NamedParameters, NLnp::peer_window_size_t>("peer_window_size",
-                                                              "the improved variant (Variant::IMPROVED)");
+  {
+    const char* improved = "the improved variant (Variant::IMPROVED)";
+    reject_if_given<NamedParameters, NLnp::peer_window_size_t>("peer_window_size", improved);
+    reject_if_given<NamedParameters, NLnp::sheet_following_t>("sheet_following", improved);
+  }
   else
     throw std::invalid_argument("nonlocal_position_smooth_point_set: unknown variant");
 }

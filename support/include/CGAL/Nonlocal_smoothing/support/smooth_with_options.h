@@ -38,14 +38,15 @@ Statistics smooth_with_options(PointRange& points, PointMap point_map, const Smo
                  NLP::variant(variant));
   if(variant == Variant::IMPROVED)
   {
+    const auto improved = NLP::combine(common, NLP::sheet_following(o.sheet_following.value_or(Sheet_following::FROM_DATA)));
     const auto run = [&](const auto& np) { return CGAL::nonlocal_position_smooth_point_set<ConcurrencyTag>(points, np); };
     if(o.neighbors && o.peer_window)
-      return run(NLP::combine(common, NLP::number_of_neighbors(*o.neighbors), NLP::peer_window_size(*o.peer_window)));
+      return run(NLP::combine(improved, NLP::number_of_neighbors(*o.neighbors), NLP::peer_window_size(*o.peer_window)));
     if(o.neighbors)
-      return run(NLP::combine(common, NLP::number_of_neighbors(*o.neighbors)));
+      return run(NLP::combine(improved, NLP::number_of_neighbors(*o.neighbors)));
     if(o.peer_window)
-      return run(NLP::combine(common, NLP::peer_window_size(*o.peer_window)));
-    return run(common);
+      return run(NLP::combine(improved, NLP::peer_window_size(*o.peer_window)));
+    return run(improved);
   }
   const unsigned int k =
     o.neighbors ? *o.neighbors : default_number_of_neighbors(number_of_distinct_points(points, point_map));

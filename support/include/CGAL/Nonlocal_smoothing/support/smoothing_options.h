@@ -46,6 +46,7 @@ struct Smoothing_options
   std::optional<unsigned int> iterations;
   // The improved variant's.
   std::optional<unsigned int> peer_window;
+  std::optional<Sheet_following> sheet_following;   // empty: chosen from the data
   // The paper's.
   std::optional<double> threshold;
   std::optional<Iteration_scheme> scheme;
@@ -65,7 +66,7 @@ struct Smoothing_options
 // The options, by group, for a program's option table and its --help; each option's long name is
 // the key set_smoothing_option() takes. Common: --variant, -k/--neighbors, --radius, -n/--iterations.
 boost::program_options::options_description common_smoothing_options();
-// --peer-window.
+// --peer-window, --sheet-fits.
 boost::program_options::options_description improved_variant_options();
 // --theta/--threshold, --scheme, --max-similar, --descriptor-frame.
 boost::program_options::options_description paper_variant_options();
@@ -110,8 +111,10 @@ unsigned long long parse_unsigned(const std::string& name, const std::string& te
 // Finite, >= min (or > min when !min_inclusive).
 double parse_number(const std::string& name, const std::string& text, double min, bool min_inclusive);
 
-// The names the options use: "improved" / "paper", "principal-axes" / "input-axes".
+// The names the options use: "improved" / "paper", "principal-axes" / "input-axes", "auto" /
+// "always" / "never".
 std::string variant_name(Variant v);
+std::string sheet_following_name(Sheet_following s);
 std::string descriptor_frame_name(Descriptor_frame f);
 
 // The number of distinct positions of `points`: the library smooths each position once and takes its
