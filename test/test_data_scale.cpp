@@ -82,7 +82,10 @@ int main()
     const NL::Neighbor_index qindex(q);
     NL_CHECK_CLOSE(NL::estimate_data_scale_on_noise_balls(q, qindex, wide).noise_to_spacing(), s.noise_to_spacing(), 1e-6);
     const bool pay = NL::sheet_fits_pay(p, index, 50);
-    std::cout << "  sheet fits pay (ball cap 100): " << pay << std::endl;
+    NL::Noise_ball capped;
+    capped.k_cap = 100;
+    std::cout << "  ball cap 100: ratio " << NL::estimate_data_scale_on_noise_balls(p, index, capped).noise_to_spacing()
+              << ", sheet fits pay " << pay << std::endl;
     if(ratio != 2.0) // 2 is close to the rule's 1.8 (read 1.89 here)
       NL_CHECK(pay == (ratio < NL::Sheet_rule().high_noise_ratio));
   }

@@ -159,7 +159,7 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
                              `CGAL::Nonlocal_smoothing::parameters::sheet_following()`}
        \cgalParamType{`CGAL::Nonlocal_smoothing::Sheet_following`}
        \cgalParamDefault{`Sheet_following::FROM_DATA`: they do, unless the noise measured on the cloud is above
-                         1.8 point spacings (`Statistics::sheet_following_fits` reports the choice)}
+                         2 point spacings (`Statistics::sheet_following_fits` reports the choice)}
      \cgalParamNEnd
      \cgalParamNBegin{similarity_threshold}
        \cgalParamDescription{paper's variant only: the threshold \f$\theta\f$ on the Euclidean distance between

@@ -268,7 +268,7 @@ peer_window : int, optional
 sheet_fits : {"auto", "always", "never"}, optional
     Improved variant only: sheet_following, whether the fits follow each
     point's own sheet (keeping thin walls apart). Default "auto": they do
-    unless the measured noise is above 1.8 point spacings.
+    unless the measured noise is above 2 point spacings.
 theta : float, optional
     Paper's variant only: similarity_threshold (> 0), in the frame where the
     bounding-box diagonal is 1. Default 0.01.

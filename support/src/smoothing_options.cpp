@@ -150,7 +150,7 @@ po::options_description improved_variant_options()
       std::to_string(default_peer_window_size(1)) + "K)").c_str())
     ("sheet-fits", po::value<std::string>()->value_name("S"),
      "fits follow each point's own sheet, keeping thin walls apart: auto (the default: unless the "
-     "measured noise is above 1.8 point spacings), always or never");
+     "measured noise is above 2 point spacings), always or never");
   return d;
 }
 

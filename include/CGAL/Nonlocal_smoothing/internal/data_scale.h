@@ -71,15 +71,23 @@ Data_scale estimate_data_scale(const std::vector<Eigen::Vector3d>& positions, un
 //    plain quadric's RMS residual m satisfies m^2 = sigma^2 (R^2 - 3 sigma^2) / (R^2 - sigma^2);
 //  - the K points of the ball cover the disc pi (R^2 - sigma^2) of the surface, so the spacing is
 //    sqrt(pi (R^2 - sigma^2) / K).
-// R and m are medians over `samples` points at a regular stride. The large patches also take in
-// the shape's structure (thin parts, creases) where it is smaller than the ball: on such clouds the
-// reading is high (doc/design_notes.md, "Noise above the spacing").
+// R is the median over `samples` points at a regular stride, m a low quantile (the lower decile,
+// divided by that quantile of the RMS of Gaussian noise, about 1 + z_q / sqrt(2 (K - 6)) for
+// K - 6 degrees of freedom): the balls of points near a part of the shape thinner than the ball
+// (a fin, a wall) take in the shape as well as the noise, and on shapes made mostly of such parts
+// the median reads twice the noise; the lower decile reads the balls that hold one sheet
+// (doc/design_notes.md, "Noise above the spacing").
 struct Noise_ball
 {
   double ball_in_sigmas = 4.;
   unsigned int k_cap = 200;
   std::size_t samples = 1500;
   unsigned int rounds = 6;
+  // The quantile of the balls' residuals that is read (0.1, the lower decile) and the standard
+  // normal quantile at it (Boost.Math's quantile() returns NaN under -frounding-math, which CGAL
+  // requires).
+  double residual_quantile = 0.1;
+  double residual_quantile_z = -1.2815515655446004;
 };
 
 inline Data_scale estimate_data_scale_on_noise_balls(const std::vector<Eigen::Vector3d>& positions,
@@ -109,7 +117,12 @@ inline Data_scale estimate_data_scale_on_noise_balls(const std::vector<Eigen::Ve
       residuals[j] = fit_height(positions, row.data(), row.data() + m, i, f, std::sqrt(r2)).rms_residual;
       radii[j] = std::sqrt(r2);
     }
-    const double m = median_of(residuals), R = median_of(radii);
+    const std::size_t q = (std::min)(samples - 1, std::size_t(ball.residual_quantile * double(samples)));
+    std::nth_element(residuals.begin(), residuals.begin() + std::ptrdiff_t(q), residuals.end());
+    // The quantile of the dof-corrected RMS of Gaussian noise, sigma sqrt(chi^2_d / d), d = k - 6,
+    // is about sigma (1 + z_q / sqrt(2 d)).
+    const double m = residuals[q] / (std::max)(0.5, 1. + ball.residual_quantile_z / std::sqrt(2. * (double(k) - 6.)));
+    const double R = median_of(radii);
     // The smaller root of 3 s^4 - (R^2 + m^2) s^2 + m^2 R^2 = 0 (s = sigma): the one below R / sqrt(3).
     const double a = R * R + m * m;
     const double s2 = (a - std::sqrt((std::max)(0., a * a - 12. * m * m * R * R))) / 6.;
@@ -149,13 +162,13 @@ struct Scale_rule
 // the two sides of any wall a fit could separate are mixed by the noise itself; the sheet weights
 // then only add variance, and with the 8-point pilot's saturated reading they are about one true
 // sigma wide and follow the noise (CGAL-mesh clouds at 50k points and 1% to 1.5% noise: up to
-// three times the error of plain fits). 1.8: the CGAL-mesh clouds read 2.3 to 3.8 at 1% and 1.5%
-// noise and 1.1 to 1.4 at 0.5%; of the PU-Net training shapes at 10k points, 8 of 34 read more at
-// 3% noise and one at 2% (doc/design_notes.md, "Noise above the spacing"). The balls are capped at
-// twice the paper's K for the cloud size.
+// three times the error of plain fits). 2: the CGAL-mesh clouds read 2.2 to 3.8 at 1% and 1.5%
+// noise and 1.1 to 1.4 at 0.5%; of the PU-Net training shapes, 3 of 34 read more at 10k points and
+// 3% noise, none at 1% and 2% or at 50k and 1% (doc/design_notes.md, "Noise above the spacing").
+// The balls are capped at twice the paper's K for the cloud size.
 struct Sheet_rule
 {
-  double high_noise_ratio = 1.8;
+  double high_noise_ratio = 2.;
 };
 
 inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
