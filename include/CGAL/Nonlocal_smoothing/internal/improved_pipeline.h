@@ -11,6 +11,7 @@
 #include <CGAL/Nonlocal_smoothing/internal/height_ring_descriptor.h>
 #include <CGAL/Nonlocal_smoothing/internal/indices.h>
 #include <CGAL/Nonlocal_smoothing/internal/iteration_statistics.h>
+#include <CGAL/Nonlocal_smoothing/internal/nearest_windows.h>
 #include <CGAL/Nonlocal_smoothing/internal/normal_height_update.h>
 #include <CGAL/Nonlocal_smoothing/internal/normal_noise_estimation.h>
 #include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
@@ -59,7 +60,7 @@ inline std::size_t improved_progress_units(const Improved_settings& settings)
 // No threshold to choose: the noise level is estimated on the current positions (so later
 // iterations, seeing less noise, move less) and every scale follows it.
 // Memory: what is kept per point is the K-point patch, the frame, the fit and the descriptor; the
-// peer window (5K points) is queried point by point in the update and never stored.
+// peer window (5K points) is found point by point in the update (`Nearest_windows`) and never stored.
 // Progress: `improved_progress_units()` per point, inside every stage; when the callback stops the
 // run the function returns false as soon as the current stage has stopped, and `updated` is
 // unspecified. `peer_count[i]` receives the Kish effective number of peers of i, rounded.
@@ -146,14 +147,16 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Imp
     sum += f.centre_height - f.fitted_height;
   param.global_mean_residual = sum / double(n);
 
-  const unsigned int window_size = (unsigned int)(std::min<std::size_t>(n, settings.window));
+  // The points are visited by rank in the patches' visit order, which the windows' blocks follow.
+  const Nearest_windows windows(index, positions, patches, settings.window);
   updated.resize(n);
   peer_count.resize(n);
-  const bool done = for_each_point<ConcurrencyTag>(n, patches.visit_order, advance, [&](Index i)
+  const bool done = for_each_point<ConcurrencyTag>(n, advance, [&](Index rank)
   {
     static thread_local std::vector<Index> window, scratch;
-    window.resize(window_size);
-    const Index w = index.query(i, window_size, 0., window.data());
+    const Index i = windows.point_at(rank);
+    window.resize(windows.size());
+    const Index w = windows.query(rank, window.data());
     const Normal_height_result r = normal_height_update(i, positions, window.data(), window.data() + w,
                                                         patches.begin(i), patches.end(i), frames, fits,
                                                         descriptors, param, scratch);

@@ -109,6 +109,18 @@ public:
     return n;
   }
 
+  // Every point within `radius` of point i, in `out` (in no particular order): a range query,
+  // which reports whole subtrees and sorts nothing.
+  void ball(Index i, double radius, std::vector<Index>& out) const
+  {
+    out.clear();
+    auto output = boost::make_function_output_iterator([&](const typename Query::input_iterator& it)
+    {
+      out.push_back(Index(it - m_points.begin()));
+    });
+    m_query.get_iterators(m_points[i], 0, radius, output, 0);
+  }
+
 private:
   static std::vector<Point> cgal_points(const std::vector<Eigen::Vector3d>& points)
   {
