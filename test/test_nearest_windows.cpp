@@ -1,8 +1,9 @@
-// The update's peer windows (`Nearest_windows`): every window holds the k nearest points of its
-// point (same squared distances as a brute-force scan, so equidistant choices are right), its patch
-// first, and does not depend on the order in which the points are visited (blocks entered in the
-// middle, backwards, two objects interleaved), so sequential and parallel runs agree. Hand case: a
-// line of points at unequal gaps.
+// The update's peer windows (`Nearest_windows`) and the block search under them
+// (`Block_nearest_search`): every window holds the k nearest points of its point (same squared
+// distances as a brute-force scan, so equidistant choices are right), its patch first, and does not
+// depend on the order in which the points are visited (blocks entered in the middle, backwards,
+// two objects interleaved), so sequential and parallel runs agree; the search gives the k - 1
+// nearest other points with any block size. Hand case: a line of points at unequal gaps.
 #include <CGAL/Nonlocal_smoothing/internal/nearest_windows.h>
 #include "test_support.h"
 
@@ -76,7 +77,7 @@ static void check_cloud(const std::vector<Eigen::Vector3d>& pts, unsigned int pa
   NL::Patches patches;
   NL::No_progress always;
   NL::compute_patches<CGAL::Sequential_tag>(index, patch_k, 0., always, patches);
-  const NL::Nearest_windows windows(index, pts, patches, window_k);
+  const NL::Nearest_windows windows(index, patches, window_k);
   const std::size_t n = pts.size();
   NL_CHECK(windows.size() == (std::min<std::size_t>)(window_k, n));
 
@@ -102,15 +103,32 @@ static void check_cloud(const std::vector<Eigen::Vector3d>& pts, unsigned int pa
   // the same rows.
   std::vector<std::size_t> backward(forward.rbegin(), forward.rend());
   NL_CHECK(windows_in_order(windows, backward) == rows);
-  const NL::Nearest_windows other(index, pts, patches, window_k, 7);
+  const NL::Nearest_windows other(index, patches, window_k);
   std::vector<NL::Index> a(windows.size()), b(windows.size());
   for(std::size_t r = 0; r < n; r += 3)
   {
     const NL::Index ma = windows.query(r, a.data());
     const NL::Index mb = other.query(n - 1 - r, b.data());
     NL_CHECK(std::vector<NL::Index>(a.begin(), a.begin() + ma) == rows[r]);
-    NL_CHECK(sorted_squared_distances(pts, other.point_at(n - 1 - r), b.data(), b.data() + mb) ==
-             brute_force_nearest(pts, other.point_at(n - 1 - r), windows.size()));
+    NL_CHECK(std::vector<NL::Index>(b.begin(), b.begin() + mb) == rows[n - 1 - r]);
+  }
+
+  // The search under the windows, with blocks of 1 (every point its own leader), 7 and 200 points:
+  // the k - 1 nearest other points.
+  for(unsigned int block : {1u, 7u, 200u})
+  {
+    const NL::Block_nearest_search search(index, patches.visit_order, window_k, block);
+    for(std::size_t r = 0; r < n; r += check_every)
+    {
+      const NL::Index i = search.point_at(r);
+      const std::vector<NL::Index>& others = search.others(r);
+      NL_CHECK(others.size() + 1 == search.size());
+      NL_CHECK(std::find(others.begin(), others.end(), i) == others.end());
+      std::vector<NL::Index> with_i(others);
+      with_i.push_back(i);
+      NL_CHECK(sorted_squared_distances(pts, i, with_i.data(), with_i.data() + with_i.size()) ==
+               brute_force_nearest(pts, i, search.size()));
+    }
   }
 }
 
@@ -125,7 +143,7 @@ static void line_by_hand()
   NL::Patches patches;
   NL::No_progress always;
   NL::compute_patches<CGAL::Sequential_tag>(index, 2, 0., always, patches);
-  const NL::Nearest_windows windows(index, pts, patches, 4, 2);
+  const NL::Nearest_windows windows(index, patches, 4);
   std::vector<NL::Index> row(4);
   for(std::size_t r = 0; r < pts.size(); ++r)
   {

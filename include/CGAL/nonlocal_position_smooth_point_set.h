@@ -25,6 +25,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -262,12 +263,16 @@ nonlocal_position_smooth_point_set(PointRange& points,
   const bool k_given = !parameters::is_default_parameter<NamedParameters, NLnp::number_of_neighbors_t>::value;
   const Nonlocal_smoothing::Sheet_following sheet_following =
     choose_parameter(get_parameter(np, NLnp::sheet_following), Nonlocal_smoothing::Sheet_following::FROM_DATA);
+  // One KD-tree of the input serves those measures and the improved variant's first iteration.
+  std::unique_ptr<const NL::Neighbor_index> index;
+  if(variant == Variant::IMPROVED)
+    index.reset(new NL::Neighbor_index(positions));
   const bool sheet_fits = variant == Variant::IMPROVED &&
                           (sheet_following == Nonlocal_smoothing::Sheet_following::FROM_DATA
-                             ? NL::sheet_fits_pay(positions)
+                             ? NL::sheet_fits_pay(positions, *index, Nonlocal_smoothing::default_number_of_neighbors(n))
                              : sheet_following == Nonlocal_smoothing::Sheet_following::ALWAYS);
   const unsigned int k = k_given ? choose_parameter(get_parameter(np, NLnp::number_of_neighbors), 0u)
-                                 : NL::default_patch_size<ConcurrencyTag>(variant, sheet_fits, positions);
+                                 : NL::default_patch_size<ConcurrencyTag>(variant, sheet_fits, positions, index.get());
   const unsigned int minimum_k = k_given ? k : Nonlocal_smoothing::default_number_of_neighbors(n);
   const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
                                                          typename Kernel::FT(0)));
@@ -323,7 +328,7 @@ nonlocal_position_smooth_point_set(PointRange& points,
     improved.radius = frame.to_normalized_length(radius);
     improved.iterations = iterations;
     stats.peer_window_size = improved.window;
-    done = NL::improved_pipeline<ConcurrencyTag>(positions, improved, progress, frame, stats);
+    done = NL::improved_pipeline<ConcurrencyTag>(positions, improved, progress, frame, stats, std::move(index));
   }
   progress.finish();
 

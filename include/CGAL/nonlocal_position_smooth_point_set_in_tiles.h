@@ -105,7 +105,7 @@ Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, 
                                                                 : sheet_following == Sheet_following::ALWAYS;
   s.k = k != 0 ? k
         : !s.sheet_fits ? table_k
-        : (std::min)(Scale_rule().patch_size(estimate_data_scale<ConcurrencyTag>(positions).noise_to_spacing()), table_k);
+        : (std::min)(Scale_rule().patch_size(estimate_data_scale<ConcurrencyTag>(positions, index).noise_to_spacing()), table_k);
   s.window = window != 0 ? window : CGAL::Nonlocal_smoothing::default_peer_window_size(s.k);
   s.iterations = iterations;
   s.window_radius = frame.to_input_length(neighbor_radius_quantile(index, positions, s.window));

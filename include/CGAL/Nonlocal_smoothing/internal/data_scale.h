@@ -40,9 +40,10 @@ struct Data_scale
 
 constexpr unsigned int pilot_neighbors = 8;
 
+// `index`: the KD-tree of `positions`.
 template <typename ConcurrencyTag>
-Data_scale estimate_data_scale(const std::vector<Eigen::Vector3d>& positions, unsigned int pilot_k = pilot_neighbors,
-                               unsigned int pilot_frame_k = 24)
+Data_scale estimate_data_scale(const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
+                               unsigned int pilot_k = pilot_neighbors, unsigned int pilot_frame_k = 24)
 {
   Data_scale scale;
   const unsigned int k = (unsigned int)((std::min<std::size_t>)(pilot_k, positions.size()));
@@ -51,13 +52,22 @@ Data_scale estimate_data_scale(const std::vector<Eigen::Vector3d>& positions, un
   // The frames come from a wider patch (pilot_frame_k points): PCA over 8 noisy points follows the
   // noise once it is as large as the spacing, and then measures neither.
   const unsigned int wide = (unsigned int)((std::min<std::size_t>)(pilot_frame_k, positions.size()));
-  const Patches wider = compute_patches<ConcurrencyTag>(positions, (std::max)(wide, k), 0.);
+  Patches wider;
+  No_progress always;
+  compute_patches<ConcurrencyTag>(index, (std::max)(wide, k), 0., always, wider);
   const std::vector<Oriented_frame> frames = compute_pca_frames<ConcurrencyTag>(positions, wider);
   const Patches patches = leading_patches(wider, k);
   const std::vector<Height_fit> fits = compute_height_fits<ConcurrencyTag>(positions, patches, frames);
   scale.sigma = estimate_normal_noise_small_patches(fits, k);
   scale.spacing = median_radius(fits) * std::sqrt(3.14159265358979323846 / double(k));
   return scale;
+}
+
+template <typename ConcurrencyTag>
+Data_scale estimate_data_scale(const std::vector<Eigen::Vector3d>& positions)
+{
+  const Neighbor_index index(positions);
+  return estimate_data_scale<ConcurrencyTag>(positions, index);
 }
 
 // The noise and the spacing once more, on patches large enough not to saturate. From a noise of
@@ -83,11 +93,6 @@ struct Noise_ball
   unsigned int k_cap = 200;
   std::size_t samples = 1500;
   unsigned int rounds = 6;
-  // The quantile of the balls' residuals that is read (0.1, the lower decile) and the standard
-  // normal quantile at it (Boost.Math's quantile() returns NaN under -frounding-math, which CGAL
-  // requires).
-  double residual_quantile = 0.1;
-  double residual_quantile_z = -1.2815515655446004;
 };
 
 inline Data_scale estimate_data_scale_on_noise_balls(const std::vector<Eigen::Vector3d>& positions,
@@ -117,11 +122,14 @@ inline Data_scale estimate_data_scale_on_noise_balls(const std::vector<Eigen::Ve
       residuals[j] = fit_height(positions, row.data(), row.data() + m, i, f, std::sqrt(r2)).rms_residual;
       radii[j] = std::sqrt(r2);
     }
-    const std::size_t q = (std::min)(samples - 1, std::size_t(ball.residual_quantile * double(samples)));
+    // The lower decile, and the standard normal quantile there (a constant: Boost.Math's quantile()
+    // returns NaN under -frounding-math, which CGAL requires).
+    constexpr double decile = 0.1, decile_z = -1.2815515655446004;
+    const std::size_t q = (std::min)(samples - 1, std::size_t(decile * double(samples)));
     std::nth_element(residuals.begin(), residuals.begin() + std::ptrdiff_t(q), residuals.end());
     // The quantile of the dof-corrected RMS of Gaussian noise, sigma sqrt(chi^2_d / d), d = k - 6,
     // is about sigma (1 + z_q / sqrt(2 d)).
-    const double m = residuals[q] / (std::max)(0.5, 1. + ball.residual_quantile_z / std::sqrt(2. * (double(k) - 6.)));
+    const double m = residuals[q] / (std::max)(0.5, 1. + decile_z / std::sqrt(2. * (double(k) - 6.)));
     const double R = median_of(radii);
     // The smaller root of 3 s^4 - (R^2 + m^2) s^2 + m^2 R^2 = 0 (s = sigma): the one below R / sqrt(3).
     const double a = R * R + m * m;
@@ -193,15 +201,17 @@ inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions)
 // for the improved variant with plain fits (noise well above the spacing, where a patch radius of
 // 5.6 sigma is more than the table's patch) and for the paper's variant the paper's table by point
 // count.
+// `index`: the KD-tree of `positions` (read with the improved variant's sheet fits only).
 template <typename ConcurrencyTag>
 unsigned int default_patch_size(CGAL::Nonlocal_smoothing::Variant variant, bool sheet_fits,
-                                const std::vector<Eigen::Vector3d>& positions)
+                                const std::vector<Eigen::Vector3d>& positions, const Neighbor_index* index)
 {
   const std::size_t n = positions.size();
   const unsigned int table_k = CGAL::Nonlocal_smoothing::default_number_of_neighbors(n);
   if(variant != CGAL::Nonlocal_smoothing::Variant::IMPROVED || !sheet_fits || n <= table_k)
     return table_k;
-  const Data_scale scale = estimate_data_scale<ConcurrencyTag>(positions);
+  CGAL_precondition(index != nullptr);
+  const Data_scale scale = estimate_data_scale<ConcurrencyTag>(positions, *index);
   return (std::min)((std::min)(Scale_rule().patch_size(scale.noise_to_spacing()), table_k),
                     (unsigned int)(n - 1));
 }

@@ -23,6 +23,7 @@
 #include <CGAL/for_each.h>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 /// \cond SKIP_IN_MANUAL
@@ -65,7 +66,8 @@ inline std::size_t improved_progress_units(const Improved_settings& settings)
 // run the function returns false as soon as the current stage has stopped, and `updated` is
 // unspecified. `peer_count[i]` receives the Kish effective number of peers of i, rounded.
 template <typename ConcurrencyTag>
-bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Improved_settings& settings,
+bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
+                        const Improved_settings& settings,
                         Progress<ConcurrencyTag>& progress, std::vector<Eigen::Vector3d>& updated,
                         std::vector<std::size_t>& peer_count,
                         CGAL::Nonlocal_smoothing::Stage_times& times)
@@ -77,7 +79,6 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Imp
   auto advance = [&progress]() { return progress.advance(); };
   Stopwatch watch;
 
-  const Neighbor_index index(positions);
   Patches patches;
   if(!compute_patches<ConcurrencyTag>(index, k, radius, advance, patches))
     return false;
@@ -148,7 +149,7 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Imp
   param.global_mean_residual = sum / double(n);
 
   // The points are visited by rank in the patches' visit order, which the windows' blocks follow.
-  const Nearest_windows windows(index, positions, patches, settings.window);
+  const Nearest_windows windows(index, patches, settings.window);
   updated.resize(n);
   peer_count.resize(n);
   const bool done = for_each_point<ConcurrencyTag>(n, advance, [&](Index rank)
@@ -169,18 +170,28 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Imp
 
 // The improved filter: `settings.iterations` times `improved_iteration()`. Returns false, with
 // `positions` unspecified, if the callback stopped it; `frame` converts distances to the input's units.
+// `first_index`, if given, is the KD-tree of the input positions (built to measure the defaults):
+// the first iteration reuses it, the others build their own.
 template <typename ConcurrencyTag>
 bool improved_pipeline(std::vector<Eigen::Vector3d>& positions, const Improved_settings& settings,
                        Progress<ConcurrencyTag>& progress, const Normalized_frame& frame,
-                       CGAL::Nonlocal_smoothing::Statistics& stats)
+                       CGAL::Nonlocal_smoothing::Statistics& stats,
+                       std::unique_ptr<const Neighbor_index> first_index = nullptr)
 {
   std::vector<Eigen::Vector3d> updated;
   std::vector<std::size_t> peer_count;
   for(unsigned int it = 0; it < settings.iterations; ++it)
   {
     CGAL::Nonlocal_smoothing::Iteration_statistics is;
-    if(!improved_iteration<ConcurrencyTag>(positions, settings, progress, updated, peer_count, is.times))
+    Stopwatch watch;
+    std::unique_ptr<const Neighbor_index> index = std::move(first_index);
+    if(index == nullptr)
+      index.reset(new Neighbor_index(positions));
+    const double build = watch.lap();
+    if(!improved_iteration<ConcurrencyTag>(positions, *index, settings, progress, updated, peer_count, is.times))
       return false;
+    index.reset();
+    is.times.neighbors += build;
     record_iteration(positions, updated, peer_count, frame, is);
     positions.swap(updated);
     stats.iterations.push_back(is);
