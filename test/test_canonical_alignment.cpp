@@ -1,12 +1,15 @@
 // Stage 4: canonical frames and the paper's 8-flip octant test. The fast sigma (stored signed axes,
 // 64 dot products) equals a literal flip-split-PCA per pair; a patch and a rotated, reflected copy
 // are aligned back onto each other; degenerate patches give finite frames; the float screening of
-// best_flip stays within its error bound and picks the double test's flip.
+// best_flip stays within its error bound and picks the double test's flip; its AVX2 form (run where
+// the processor has AVX2) computes the same sigma and makes the same decisions.
 #include <CGAL/Nonlocal_smoothing/internal/canonical_alignment.h>
+#include <CGAL/Nonlocal_smoothing/internal/flip_screening_avx2.h>
 #include "test_support.h"
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -165,7 +168,7 @@ int main()
   // ties between flips) and a large tie tolerance.
   {
     std::uniform_real_distribution<double> unit(0., 1.);
-    int screened = 0, total = 0;
+    int screened = 0, total = 0, avx2_pairs = 0;
     for(int t = 0; t < 3000; ++t)
     {
       const int k = 8 + int(unit(rng) * 100);
@@ -203,6 +206,22 @@ int main()
       if(bound >= 0.f)
         for(int f = 0; f < 8; ++f)
           NL_CHECK(std::abs(double(fast[f]) - exact[f]) <= bound);
+#ifdef CGAL_NONLOCAL_SMOOTHING_AVX2
+      // The AVX2 form, where the processor has it: the same sigma and the same decisions.
+      if(NL::avx2_screening_available())
+      {
+        float wide[8];
+        NL_CHECK(NL::screening_flip_offsets_avx2(ca, cb, wide) == closest);
+        for(int f = 0; f < 8; ++f)
+          NL_CHECK(wide[f] == portable[f]);
+        for(double tolerance : { 1e-9, 0.05 })
+        {
+          NL_CHECK(NL::screened_flips_avx2(ca, cb, tolerance) == NL::screened_flips(NL::Screening_query(ca), cb, tolerance));
+          NL_CHECK(NL::best_flip_avx2(ca, cb, tolerance) == NL::exact_best_flip(ca, cb, tolerance));
+        }
+        ++avx2_pairs;
+      }
+#endif
       for(double tolerance : { 1e-9, 0.05 })
       {
         NL_CHECK(NL::best_flip(ca, cb, tolerance) == NL::exact_best_flip(ca, cb, tolerance));
@@ -215,6 +234,19 @@ int main()
     // nearly parallel axes and mirror images exact ties, both left to the double test).
     NL_CHECK(screened > total / 8);
     NL_CHECK(screened < total);
+    std::printf("AVX2 screening %s (%d pairs compared)\n",
+                NL::avx2_screening_available() ? "available" : "not available or not compiled", avx2_pairs);
   }
+#ifdef CGAL_NONLOCAL_SMOOTHING_AVX2
+  // The NaN guard of the AVX2 form.
+  if(NL::avx2_screening_available())
+  {
+    NL::Canonical_patch broken = cp;
+    broken.axes_f[1][3] = std::numeric_limits<float>::quiet_NaN();
+    broken.valid_octants |= 8;
+    NL_CHECK(NL::screened_flips_avx2(broken, cp, 1e-9) == 0xffu);
+    NL_CHECK(NL::screened_flips_avx2(cp, broken, 1e-9) == 0xffu);
+  }
+#endif
   return nonlocal_test_result();
 }

@@ -3,7 +3,8 @@
 // descriptors are identical (which a KD-tree over the patches themselves cannot split: it recursed
 // once per copy and overflowed the stack). With NONLOCAL_SANITIZER_RUN set (the sanitizer job),
 // 50k copies instead of 200k: still far deeper than a tree over the patches could go on the 1 MB
-// stack the search runs on.
+// stack the search runs on. Queries served in blocks (one range query per block of search
+// positions, filtered per query) return the direct queries' positions in the same order.
 #include <CGAL/Nonlocal_smoothing/internal/similar_patch_search.h>
 #include "test_support.h"
 
@@ -188,6 +189,43 @@ int main()
     // Positions and indices are inverse permutations.
     for(std::size_t i = 0; i < v.size(); ++i)
       NL_CHECK(search.index_of(search.position_of(NL::Index(i))) == i);
+  }
+
+  // Queries in blocks: the same positions in the same (leaf) order for every block size, whatever
+  // the order of the queries, also with two searches sharing one scratch buffer (a stale block must
+  // not be read) and descriptors spread beyond half of theta from their block's centre.
+  {
+    std::vector<Search::Descriptor> spread = v;
+    for(std::size_t i = 0; i < spread.size(); i += 5)
+      spread[i] = {{ 3. * u(rng), 3. * u(rng), 3. * u(rng) }};
+    for(double theta : { 0.05, 0.2 })
+    {
+      const Search direct(spread, theta, 1);
+      std::vector<std::vector<NL::Index> > expected(spread.size());
+      Search::Scratch scratch;
+      for(std::size_t i = 0; i < spread.size(); ++i)
+      {
+        direct.find(i, 0, expected[i], scratch);
+        std::vector<NL::Index> indices;
+        for(NL::Index p : expected[i])
+          indices.push_back(direct.index_of(p));
+        std::sort(indices.begin(), indices.end());
+        NL_CHECK(indices == brute_force(spread, i, theta));
+        NL_CHECK(std::is_sorted(expected[i].begin(), expected[i].end()));
+      }
+      for(unsigned int block : { 7u, 32u, 200u, 5000u })
+      {
+        const Search blocked(spread, theta, block), other(v, theta, block);
+        std::vector<NL::Index> found, unused;
+        for(std::size_t step = 0; step < spread.size(); ++step)
+        {
+          const std::size_t i = (step * 613) % spread.size(); // 613 is prime to the size: a permutation
+          blocked.find(i, 0, found, scratch);
+          NL_CHECK(found == expected[i]);
+          other.find(i, 0, unused, scratch);
+        }
+      }
+    }
   }
 
   // Strictness: a descriptor at distance exactly theta is not similar.

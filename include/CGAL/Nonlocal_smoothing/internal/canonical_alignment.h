@@ -14,7 +14,8 @@
 #include <vector>
 
 // SSE2 (any x86-64 compiler) for the float screening of best_flip; a portable form otherwise, or
-// when CGAL_NONLOCAL_SMOOTHING_NO_SIMD is defined (the tests build both).
+// when CGAL_NONLOCAL_SMOOTHING_NO_SIMD is defined (the tests build both). An AVX2 form, chosen at
+// run time, is in flip_screening_avx2.h.
 #if !defined(CGAL_NONLOCAL_SMOOTHING_NO_SIMD) && \
     (defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2))
 #define CGAL_NONLOCAL_SMOOTHING_SSE

@@ -5,6 +5,7 @@
 #define CGAL_NONLOCAL_SMOOTHING_INTERNAL_CANONICAL_MEAN_UPDATE_H
 
 #include <CGAL/Nonlocal_smoothing/internal/canonical_alignment.h>
+#include <CGAL/Nonlocal_smoothing/internal/flip_screening_avx2.h>
 
 #include <vector>
 
@@ -12,6 +13,31 @@
 namespace CGAL {
 namespace Nonlocal_smoothing {
 namespace internal {
+
+// The sum of the flipped central points of the similar patches, sum_j S_{f_j} F_j (p_j - mean_j)
+// below, with the SSE (or portable) screening of the flip test, and with the AVX2 one where the
+// processor has it: the same flips, hence the same sum to the last bit.
+inline Eigen::Vector3d flipped_centre_sum(const Canonical_patch& query, const std::vector<Index>& similar,
+                                          const std::vector<Canonical_patch>& canonical)
+{
+  const Screening_query screening(query);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for(Index j : similar)
+    sum += apply_flip(best_flip(screening, canonical[j]), canonical[j].centre);
+  return sum;
+}
+
+#ifdef CGAL_NONLOCAL_SMOOTHING_AVX2
+__attribute__((target("avx2"))) inline Eigen::Vector3d
+flipped_centre_sum_avx2(const Canonical_patch& query, const std::vector<Index>& similar,
+                        const std::vector<Canonical_patch>& canonical)
+{
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for(Index j : similar)
+    sum += apply_flip(best_flip_avx2(query, canonical[j]), canonical[j].centre);
+  return sum;
+}
+#endif
 
 // The paper's position update of point i from its similar set T_i: each similar patch j is mapped to
 // canonical space, flipped by its best flip f_j against patch i, and its central point taken; the
@@ -25,10 +51,12 @@ inline Eigen::Vector3d canonical_mean_update(Index query_position, const std::ve
                                              const std::vector<Canonical_patch>& canonical)
 {
   const Canonical_patch& query = canonical[query_position];
-  const Screening_query screening(query);
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for(Index j : similar)
-    sum += apply_flip(best_flip(screening, canonical[j]), canonical[j].centre);
+#ifdef CGAL_NONLOCAL_SMOOTHING_AVX2
+  const Eigen::Vector3d sum = avx2_screening_available() ? flipped_centre_sum_avx2(query, similar, canonical)
+                                                         : flipped_centre_sum(query, similar, canonical);
+#else
+  const Eigen::Vector3d sum = flipped_centre_sum(query, similar, canonical);
+#endif
   return query.mean + query.frame.transpose() * (sum / double(similar.size()));
 }
 

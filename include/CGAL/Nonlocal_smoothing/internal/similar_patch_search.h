@@ -18,6 +18,9 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <utility>
 #include <vector>
@@ -45,6 +48,15 @@ double squared_descriptor_distance(const std::array<double, D>& a, const std::ar
 // back). A query reports leaves in storage order, so per-patch data laid out by search position
 // is read nearly sequentially by the update loop instead of at random: on 50k points this is the
 // difference between a memory-bound and a compute-bound update.
+// Without a cap, queries come in blocks of `block_size` consecutive search positions (patches of
+// neighbouring leaves, hence of nearby descriptors): the block's middle descriptor c gets one range
+// query of radius theta + s, s being the largest distance from c of the block's descriptors within
+// theta / 2 of it, and each of those descriptors keeps the superset's points within theta of it.
+// The triangle inequality makes that set exact, and the tree reports its points in leaf order
+// whatever the query, so the result is the direct query's, in the same order; only the work
+// differs: one range query per block, and a scan of a contiguous copy of the superset per query,
+// instead of one tree traversal per query (a quarter of the paper variant's time before). A
+// descriptor farther than theta / 2 from c gets its own range query.
 // With a cap, only the `cap` nearest in descriptor space are kept: they are found by a k-nearest
 // query (then filtered by theta) rather than by capping the range query, so that the cost per point
 // stays bounded when the similar sets grow with the density of the cloud.
@@ -62,7 +74,20 @@ class Similar_patch_search
 {
 public:
   typedef std::array<double, D> Descriptor;
-  typedef std::vector<std::pair<double, Index> > Scratch; // reusable per-thread buffer
+
+  // Reusable per-thread buffers, the superset of the thread's last block included (tagged with the
+  // search that filled it: a fresh id per object, so that a new search never reads a stale block).
+  struct Scratch
+  {
+    std::vector<std::pair<double, Index> > found; // (squared distance, group)
+    std::uint64_t owner = 0;
+    std::size_t block = std::size_t(-1);
+    Descriptor centre = {};
+    double spread = -1.;                          // queries within it of the centre use the superset
+    std::vector<Index> groups;                    // the superset, in leaf order
+    std::array<std::vector<double>, D> coordinates; // its descriptors, one array per coordinate
+    std::vector<double> squared_distances;
+  };
 
 private:
   struct Entry
@@ -87,12 +112,23 @@ private:
   {
     const Similar_patch_search* search;
     const Descriptor* query;
-    Scratch* out;
+    std::vector<std::pair<double, Index> >* out;
     void operator()(const Entry& e) const
     {
       const double d2 = squared_descriptor_distance(*query, e.coordinates);
       if(d2 < search->m_squared_theta)
         out->emplace_back(d2, e.group);
+    }
+  };
+
+  struct Superset_collector
+  {
+    Scratch* scratch;
+    void operator()(const Entry& e) const
+    {
+      scratch->groups.push_back(e.group);
+      for(std::size_t d = 0; d < D; ++d)
+        scratch->coordinates[d].push_back(e.coordinates[d]);
     }
   };
 
@@ -104,8 +140,9 @@ private:
   }
 
 public:
-  Similar_patch_search(const std::vector<Descriptor>& descriptors, double theta)
-    : m_descriptors(descriptors), m_theta(theta), m_squared_theta(theta * theta)
+  Similar_patch_search(const std::vector<Descriptor>& descriptors, double theta, unsigned int block_size = 32)
+    : m_descriptors(descriptors), m_theta(theta), m_squared_theta(theta * theta),
+      m_block_size((std::max)(block_size, 1u)), m_id(next_id())
   {
     const std::size_t n = descriptors.size();
     // Groups of identical descriptors, numbered in the order of their first patch.
@@ -171,7 +208,8 @@ public:
   void find(std::size_t i, std::size_t cap, std::vector<Index>& out, Scratch& scratch) const
   {
     out.clear();
-    scratch.clear();
+    std::vector<std::pair<double, Index> >& found = scratch.found;
+    found.clear();
     const Descriptor& v = m_descriptors[i];
     if(cap > 0)
     {
@@ -183,7 +221,7 @@ public:
         const double d2 = squared_descriptor_distance(v, hit.first.coordinates);
         if(d2 < m_squared_theta)
         {
-          scratch.emplace_back(d2, hit.first.group);
+          found.emplace_back(d2, hit.first.group);
           count += m_group_size[hit.first.group];
         }
       }
@@ -193,35 +231,98 @@ public:
         // Only with identical descriptors: the nearest groups, ties by search position so that the
         // result does not depend on the tree's order among equal distances; the farthest kept group
         // gives its first patches, and patch i if it is one of them.
-        std::sort(scratch.begin(), scratch.end(),
+        std::sort(found.begin(), found.end(),
                   [this](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
                   { return a.first < b.first || (a.first == b.first && m_group_first[a.second] < m_group_first[b.second]); });
         std::size_t kept = 0, g = 0;
         while(kept < cap)
-          kept += m_group_size[scratch[g++].second];
-        partial = scratch[g - 1].second;
+          kept += m_group_size[found[g++].second];
+        partial = found[g - 1].second;
         partial_size = Index(m_group_size[partial] - (kept - cap));
-        scratch.resize(g);
+        found.resize(g);
       }
-      std::sort(scratch.begin(), scratch.end(),
+      std::sort(found.begin(), found.end(),
                 [this](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
                 { return m_group_first[a.second] < m_group_first[b.second]; });
-      expand(scratch, partial, partial_size, m_position[i], out);
+      expand(found, partial, partial_size, m_position[i], out);
     }
     else
     {
-      // The fuzzy sphere reports points at distance <= theta; the strict test is redone exactly.
-      Sphere sphere(Entry{ v, Index(0) }, m_theta, 0.);
-      m_tree.search(boost::make_function_output_iterator(Collector{ this, &v, &scratch }), sphere);
-      expand(scratch, Index(-1), 0, m_position[i], out);
+      const std::size_t block = m_position[i] / m_block_size;
+      if(scratch.owner != m_id || scratch.block != block)
+        fill_block(scratch, block);
+      if(std::sqrt(squared_descriptor_distance(scratch.centre, v)) <= scratch.spread)
+        select_from_superset(v, scratch);
+      else
+      {
+        // The fuzzy sphere reports points at distance <= theta; the strict test is redone exactly.
+        Sphere sphere(Entry{ v, Index(0) }, m_theta, 0.);
+        m_tree.search(boost::make_function_output_iterator(Collector{ this, &v, &found }), sphere);
+      }
+      expand(found, Index(-1), 0, m_position[i], out);
     }
   }
 
 private:
+  static std::uint64_t next_id()
+  {
+    static std::atomic<std::uint64_t> counter(0);
+    return ++counter;
+  }
+
+  // The superset of the block of search positions [block * m_block_size, ...): every point within
+  // theta + spread of the centre, with a margin for the rounding of the distances.
+  void fill_block(Scratch& scratch, std::size_t block) const
+  {
+    const std::size_t first = block * m_block_size;
+    const std::size_t last = (std::min)(first + m_block_size, m_order.size());
+    scratch.owner = m_id;
+    scratch.block = block;
+    scratch.centre = m_descriptors[m_order[first + (last - first) / 2]];
+    scratch.spread = 0.;
+    for(std::size_t p = first; p < last; ++p)
+    {
+      const double d = std::sqrt(squared_descriptor_distance(scratch.centre, m_descriptors[m_order[p]]));
+      if(d <= 0.5 * m_theta)
+        scratch.spread = (std::max)(scratch.spread, d);
+    }
+    scratch.groups.clear();
+    for(std::size_t d = 0; d < D; ++d)
+      scratch.coordinates[d].clear();
+    Sphere sphere(Entry{ scratch.centre, Index(0) }, (m_theta + scratch.spread) * (1. + 1e-9), 0.);
+    m_tree.search(boost::make_function_output_iterator(Superset_collector{ &scratch }), sphere);
+  }
+
+  // The superset's groups within theta of v, in the superset's (leaf) order, with the same strict
+  // test as the direct query. The distances first, in a loop the compiler can vectorise.
+  void select_from_superset(const Descriptor& v, Scratch& scratch) const
+  {
+    const std::size_t m = scratch.groups.size();
+    scratch.squared_distances.assign(m, 0.);
+    double* s = scratch.squared_distances.data();
+    for(std::size_t d = 0; d < D; ++d)
+    {
+      const double* x = scratch.coordinates[d].data();
+      const double c = v[d];
+      for(std::size_t j = 0; j < m; ++j)
+        s[j] += (c - x[j]) * (c - x[j]);
+    }
+    // Branch-free compaction: about half of the superset passes, a branch would mispredict.
+    std::vector<std::pair<double, Index> >& found = scratch.found;
+    found.resize(m);
+    std::size_t kept = 0;
+    for(std::size_t j = 0; j < m; ++j)
+    {
+      found[kept] = std::make_pair(s[j], scratch.groups[j]);
+      kept += s[j] < m_squared_theta ? 1 : 0;
+    }
+    found.resize(kept);
+  }
+
   // The search positions of the groups in `found`, in its order. Group `partial` gives only its
   // first `partial_size` patches, but always the query's own position `self` if `self` is in it, so
   // that a patch is similar to itself as without a cap.
-  void expand(const Scratch& found, Index partial, Index partial_size, Index self, std::vector<Index>& out) const
+  void expand(const std::vector<std::pair<double, Index> >& found, Index partial, Index partial_size, Index self, std::vector<Index>& out) const
   {
     std::size_t count = 0;
     for(const auto& f : found)
@@ -248,6 +349,8 @@ private:
   const std::vector<Descriptor>& m_descriptors;
   double m_theta;
   double m_squared_theta;
+  unsigned int m_block_size;
+  std::uint64_t m_id;
   Tree m_tree;
   std::vector<Index> m_order;       // search position -> patch index
   std::vector<Index> m_position;    // patch index -> search position
