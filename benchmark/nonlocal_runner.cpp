@@ -22,7 +22,7 @@ const std::vector<std::pair<std::string, std::string> >& option_of_key()
   static const std::vector<std::pair<std::string, std::string> > keys = {
     {"variant", "variant"}, {"K", "neighbors"}, {"iters", "iterations"}, {"radius", "radius"},
     {"window", "peer-window"}, {"theta", "theta"}, {"scheme", "scheme"}, {"cap", "max-similar"},
-    {"descriptor_frame", "descriptor-frame"}};
+    {"descriptor_frame", "descriptor-frame"}, {"sheet_fits", "sheet-fits"}};
   return keys;
 }
 
@@ -75,7 +75,7 @@ Run_output run_nonlocal(const Method& m, std::vector<Point_3>& points)
   if(paper)
     p << " theta=" << stats.similarity_threshold;
   else
-    p << " window=" << stats.peer_window_size;
+    p << " window=" << stats.peer_window_size << " sheet_fits=" << (stats.sheet_following_fits ? "yes" : "no");
   p << " iters=" << stats.iterations_done;
   if(paper)
     p << " scheme=" << (o.scheme == NL::Iteration_scheme::REUSE_FIRST_SEARCH ? 2 : 1)
