@@ -6,13 +6,13 @@
 
 #include <CGAL/license/Point_set_processing_3.h>
 
+#include <CGAL/Nonlocal_smoothing/internal/cache_owner.h>
 #include <CGAL/Nonlocal_smoothing/internal/indices.h>
 #include <CGAL/Nonlocal_smoothing/internal/neighbor_index.h>
 
 #include <CGAL/assertions.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -51,7 +51,7 @@ public:
   Block_nearest_search(const Neighbor_index& index, const std::vector<Index>& order, unsigned int k,
                        unsigned int block_size = 32)
     : m_index(index), m_order(order), m_k((unsigned int)((std::min<std::size_t>)(k, index.size()))),
-      m_block_size((std::max)(block_size, 1u)), m_id(next_id())
+      m_block_size((std::max)(block_size, 1u)), m_id(next_cache_owner_id())
   {
     CGAL_precondition(order.size() == index.size());
   }
@@ -116,12 +116,6 @@ private:
   {
     static thread_local Cache c;
     return c;
-  }
-
-  static std::uint64_t next_id()
-  {
-    static std::atomic<std::uint64_t> counter(0);
-    return ++counter;
   }
 
   void fill(Cache& c, std::size_t block) const

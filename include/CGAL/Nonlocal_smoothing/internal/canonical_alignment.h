@@ -441,6 +441,23 @@ inline unsigned screening_near_flips(const float sigma[8], float margin)
   return near;
 }
 
+#ifdef CGAL_NONLOCAL_SMOOTHING_SSE
+// screened_flips() from the screening sigmas (flips 0-3 in sigma[0], 4-7 in sigma[1]) and the
+// screening bound; shared by the SSE and AVX2 screenings, so that both give the same mask.
+inline unsigned screened_flip_mask(const __m128 sigma[2], float bound, double tie_tolerance)
+{
+  // A NaN sigma (impossible with finite axes) would drop out of the comparisons unnoticed.
+  if(bound < 0.f || _mm_movemask_ps(_mm_cmpunord_ps(sigma[0], sigma[1])) != 0)
+    return 0xffu;
+  __m128 smallest = _mm_min_ps(sigma[0], sigma[1]);
+  smallest = _mm_min_ps(smallest, _mm_shuffle_ps(smallest, smallest, _MM_SHUFFLE(1, 0, 3, 2)));
+  smallest = _mm_min_ps(smallest, _mm_shuffle_ps(smallest, smallest, _MM_SHUFFLE(2, 3, 0, 1)));
+  const __m128 limit = _mm_add_ps(smallest, _mm_set1_ps(2.f * bound + float(tie_tolerance) + 1e-6f));
+  return unsigned(_mm_movemask_ps(_mm_cmple_ps(sigma[0], limit))) |
+         (unsigned(_mm_movemask_ps(_mm_cmple_ps(sigma[1], limit))) << 4);
+}
+#endif
+
 // Bit f set iff flip f may be the best flip of the pair according to the screening: the flips whose
 // screening sigma is within 2E + tie_tolerance of the smallest (1e-6 more covers the float rounding
 // of that limit, sigma <= 8 sqrt(2), and of the tolerance); all 8 without a bound.
@@ -449,15 +466,7 @@ inline unsigned screened_flips(const Screening_query& query, const Canonical_pat
 #ifdef CGAL_NONLOCAL_SMOOTHING_SSE
   __m128 acc[2];
   const float bound = screening_bound(screen_pair(query, candidate, acc));
-  // A NaN sigma (impossible with finite axes) would drop out of the comparisons unnoticed.
-  if(bound < 0.f || _mm_movemask_ps(_mm_cmpunord_ps(acc[0], acc[1])) != 0)
-    return 0xffu;
-  __m128 smallest = _mm_min_ps(acc[0], acc[1]);
-  smallest = _mm_min_ps(smallest, _mm_shuffle_ps(smallest, smallest, _MM_SHUFFLE(1, 0, 3, 2)));
-  smallest = _mm_min_ps(smallest, _mm_shuffle_ps(smallest, smallest, _MM_SHUFFLE(2, 3, 0, 1)));
-  const __m128 limit = _mm_add_ps(smallest, _mm_set1_ps(2.f * bound + float(tie_tolerance) + 1e-6f));
-  return unsigned(_mm_movemask_ps(_mm_cmple_ps(acc[0], limit))) |
-         (unsigned(_mm_movemask_ps(_mm_cmple_ps(acc[1], limit))) << 4);
+  return screened_flip_mask(acc, bound, tie_tolerance);
 #else
   float sigma[8];
   const float bound = screening_bound(screening_flip_offsets_scalar(*query.patch, candidate, sigma));
@@ -470,6 +479,14 @@ inline unsigned screened_flips(const Screening_query& query, const Canonical_pat
 #endif
 }
 
+// The flip of a screened mask when it holds exactly one flip; -1 when the double test must decide.
+inline int single_screened_flip(unsigned near)
+{
+  if(near == 0 || (near & (near - 1)) != 0)
+    return -1;
+  return ((near & 0xf0u) ? 4 : 0) | ((near & 0xccu) ? 2 : 0) | ((near & 0xaau) ? 1 : 0);
+}
+
 // The flip minimising sigma; ties (within `tie_tolerance`) go to the lowest index, identity first.
 // Equal to exact_best_flip(): the float screening decides only when its best flip g beats every
 // other by more than twice its error bound E plus the tolerance (then sigma_f >= s_f - E >
@@ -479,10 +496,8 @@ inline unsigned screened_flips(const Screening_query& query, const Canonical_pat
 inline int best_flip(const Screening_query& query, const Canonical_patch& candidate,
                      double tie_tolerance = 1e-9)
 {
-  const unsigned near = screened_flips(query, candidate, tie_tolerance);
-  if(near != 0 && (near & (near - 1)) == 0) // exactly one candidate flip
-    return ((near & 0xf0u) ? 4 : 0) | ((near & 0xccu) ? 2 : 0) | ((near & 0xaau) ? 1 : 0);
-  return exact_best_flip(*query.patch, candidate, tie_tolerance);
+  const int flip = single_screened_flip(screened_flips(query, candidate, tie_tolerance));
+  return flip >= 0 ? flip : exact_best_flip(*query.patch, candidate, tie_tolerance);
 }
 
 inline int best_flip(const Canonical_patch& query, const Canonical_patch& candidate,

@@ -93,14 +93,8 @@ __attribute__((target("avx2"))) inline unsigned screened_flips_avx2(const Canoni
 {
   float widest = 0.f;
   const __m256 sigma = screening_sigma_avx2(query, candidate, widest);
-  const float bound = screening_bound(2.f - 2.f * widest);
-  if(bound < 0.f || _mm256_movemask_ps(_mm256_cmp_ps(sigma, sigma, _CMP_UNORD_Q)) != 0)
-    return 0xffu;
-  __m128 smallest = _mm_min_ps(_mm256_castps256_ps128(sigma), _mm256_extractf128_ps(sigma, 1));
-  smallest = _mm_min_ps(smallest, _mm_shuffle_ps(smallest, smallest, _MM_SHUFFLE(1, 0, 3, 2)));
-  smallest = _mm_min_ps(smallest, _mm_shuffle_ps(smallest, smallest, _MM_SHUFFLE(2, 3, 0, 1)));
-  const __m128 limit = _mm_add_ps(smallest, _mm_set1_ps(2.f * bound + float(tie_tolerance) + 1e-6f));
-  return unsigned(_mm256_movemask_ps(_mm256_cmp_ps(sigma, _mm256_set1_ps(_mm_cvtss_f32(limit)), _CMP_LE_OQ)));
+  const __m128 halves[2] = { _mm256_castps256_ps128(sigma), _mm256_extractf128_ps(sigma, 1) };
+  return screened_flip_mask(halves, screening_bound(2.f - 2.f * widest), tie_tolerance);
 }
 
 // best_flip() with the AVX2 screening: the same flip.
@@ -108,10 +102,8 @@ __attribute__((target("avx2"))) inline int best_flip_avx2(const Canonical_patch&
                                                            const Canonical_patch& candidate,
                                                            double tie_tolerance = 1e-9)
 {
-  const unsigned near = screened_flips_avx2(query, candidate, tie_tolerance);
-  if(near != 0 && (near & (near - 1)) == 0)
-    return ((near & 0xf0u) ? 4 : 0) | ((near & 0xccu) ? 2 : 0) | ((near & 0xaau) ? 1 : 0);
-  return exact_best_flip(query, candidate, tie_tolerance);
+  const int flip = single_screened_flip(screened_flips_avx2(query, candidate, tie_tolerance));
+  return flip >= 0 ? flip : exact_best_flip(query, candidate, tie_tolerance);
 }
 
 #else

@@ -4,6 +4,7 @@
 #ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_SIMILAR_PATCH_SEARCH_H
 #define CGAL_NONLOCAL_SMOOTHING_INTERNAL_SIMILAR_PATCH_SEARCH_H
 
+#include <CGAL/Nonlocal_smoothing/internal/cache_owner.h>
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
 
 #include <CGAL/Dimension.h>
@@ -18,7 +19,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -142,7 +142,7 @@ private:
 public:
   Similar_patch_search(const std::vector<Descriptor>& descriptors, double theta, unsigned int block_size = 32)
     : m_descriptors(descriptors), m_theta(theta), m_squared_theta(theta * theta),
-      m_block_size((std::max)(block_size, 1u)), m_id(next_id())
+      m_block_size((std::max)(block_size, 1u)), m_id(next_cache_owner_id())
   {
     const std::size_t n = descriptors.size();
     // Groups of identical descriptors, numbered in the order of their first patch.
@@ -264,12 +264,6 @@ public:
   }
 
 private:
-  static std::uint64_t next_id()
-  {
-    static std::atomic<std::uint64_t> counter(0);
-    return ++counter;
-  }
-
   // The superset of the block of search positions [block * m_block_size, ...): every point within
   // theta + spread of the centre, with a margin for the rounding of the distances.
   void fill_block(Scratch& scratch, std::size_t block) const
