@@ -91,6 +91,30 @@ int main()
   }
   NL_CHECK(NL::sheet_fits_pay(noisy_grid(4, 1., 0.1, 1))); // too few points to measure: the default
 
+  // The choice as given, or measured; the default K read for the whole cloud's size when the points
+  // are one tile of it: a 10,000-point tile of a 1M-point cloud with plain fits gets the 1M table's
+  // 120, not the 50 of 10,000 points; with sheet fits the rule, capped by that table.
+  {
+    using CGAL::Nonlocal_smoothing::Sheet_following;
+    using CGAL::Nonlocal_smoothing::Variant;
+    const std::vector<Eigen::Vector3d> low = noisy_grid(100, 0.01, 0.005, 21), high = noisy_grid(100, 0.01, 0.03, 22);
+    const NL::Neighbor_index low_index(low), high_index(high);
+    NL_CHECK(NL::sheet_fits_chosen(Sheet_following::ALWAYS, high, high_index, 50));
+    NL_CHECK(!NL::sheet_fits_chosen(Sheet_following::NEVER, low, low_index, 50));
+    NL_CHECK(NL::sheet_fits_chosen(Sheet_following::FROM_DATA, low, low_index, 50) == NL::sheet_fits_pay(low, low_index, 50));
+    NL_CHECK(NL::sheet_fits_chosen(Sheet_following::FROM_DATA, low, low_index, 50));
+    NL_CHECK(!NL::sheet_fits_chosen(Sheet_following::FROM_DATA, high, high_index, 50));
+    NL_CHECK(NL::default_patch_size<CGAL::Sequential_tag>(Variant::IMPROVED, false, low, &low_index) == 50);
+    NL_CHECK(NL::default_patch_size<CGAL::Sequential_tag>(Variant::IMPROVED, false, low, &low_index, 1000000) == 120);
+    NL_CHECK(NL::default_patch_size<CGAL::Sequential_tag>(Variant::PAPER, true, low, &low_index, 50000) == 100);
+    const unsigned int ruled = NL::Scale_rule().patch_size(
+      NL::estimate_data_scale<CGAL::Sequential_tag>(low, low_index).noise_to_spacing());
+    NL_CHECK(NL::default_patch_size<CGAL::Sequential_tag>(Variant::IMPROVED, true, low, &low_index, 1000000) ==
+             (std::min)(ruled, 120u));
+    NL_CHECK(NL::default_patch_size<CGAL::Sequential_tag>(Variant::IMPROVED, true, low, &low_index) ==
+             (std::min)(ruled, 50u));
+  }
+
   // The rule: K = k_slope rho^2, clamped, non-decreasing.
   const NL::Scale_rule rule;
   NL_CHECK(rule.patch_size(0.) == rule.k_min);

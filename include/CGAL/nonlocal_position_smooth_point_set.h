@@ -268,9 +268,8 @@ nonlocal_position_smooth_point_set(PointRange& points,
   if(variant == Variant::IMPROVED)
     index.reset(new NL::Neighbor_index(positions));
   const bool sheet_fits = variant == Variant::IMPROVED &&
-                          (sheet_following == Nonlocal_smoothing::Sheet_following::FROM_DATA
-                             ? NL::sheet_fits_pay(positions, *index, Nonlocal_smoothing::default_number_of_neighbors(n))
-                             : sheet_following == Nonlocal_smoothing::Sheet_following::ALWAYS);
+                          NL::sheet_fits_chosen(sheet_following, positions, *index,
+                                                Nonlocal_smoothing::default_number_of_neighbors(n));
   const unsigned int k = k_given ? choose_parameter(get_parameter(np, NLnp::number_of_neighbors), 0u)
                                  : NL::default_patch_size<ConcurrencyTag>(variant, sheet_fits, positions, index.get());
   const unsigned int minimum_k = k_given ? k : Nonlocal_smoothing::default_number_of_neighbors(n);

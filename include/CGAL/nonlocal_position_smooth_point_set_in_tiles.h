@@ -99,13 +99,9 @@ Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, 
   const Normalized_frame frame(sample.begin(), sample.end(), CGAL::Identity_property_map<Eigen::Vector3d>());
   const std::vector<Eigen::Vector3d> positions = distinct_positions(frame.points()).points;
   const Neighbor_index index(positions);
-  const unsigned int table_k = CGAL::Nonlocal_smoothing::default_number_of_neighbors(n);
   Tile_settings s;
-  s.sheet_fits = sheet_following == Sheet_following::FROM_DATA ? sheet_fits_pay(positions, index, table_k)
-                                                                : sheet_following == Sheet_following::ALWAYS;
-  s.k = k != 0 ? k
-        : !s.sheet_fits ? table_k
-        : (std::min)(Scale_rule().patch_size(estimate_data_scale<ConcurrencyTag>(positions, index).noise_to_spacing()), table_k);
+  s.sheet_fits = sheet_fits_chosen(sheet_following, positions, index, CGAL::Nonlocal_smoothing::default_number_of_neighbors(n));
+  s.k = k != 0 ? k : default_patch_size<ConcurrencyTag>(Variant::IMPROVED, s.sheet_fits, positions, &index, n);
   s.window = window != 0 ? window : CGAL::Nonlocal_smoothing::default_peer_window_size(s.k);
   s.iterations = iterations;
   s.window_radius = frame.to_input_length(neighbor_radius_quantile(index, positions, s.window));

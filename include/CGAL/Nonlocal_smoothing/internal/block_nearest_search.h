@@ -78,11 +78,12 @@ public:
     }
     if(c.leader_radius >= 0.)
     {
-      double bound = c.leader_radius + std::sqrt(m_index.squared_distance(i, c.leader));
+      const double to_leader = std::sqrt(m_index.squared_distance(i, c.leader));
+      double bound = c.leader_radius + to_leader;
       if(c.last_radius >= 0.)
         bound = (std::min)(bound, c.last_radius + std::sqrt(m_index.squared_distance(i, c.last)));
       double kth = 0.;
-      if(select(c, i, bound, kth))
+      if(select(c, i, bound, to_leader, kth))
       {
         c.last = i;
         c.last_radius = kth;
@@ -148,9 +149,9 @@ private:
   }
 
   // The nearest other points of i chosen in the block's superset among the points within `bound`
-  // of i, in c.selected, and in `kth` the distance of the farthest; false when the superset may
-  // miss some of i's nearest points.
-  bool select(Cache& c, Index i, double bound, double& kth) const
+  // of i (`to_leader` from the block's leader), in c.selected, and in `kth` the distance of the
+  // farthest; false when the superset may miss some of i's nearest points.
+  bool select(Cache& c, Index i, double bound, double to_leader, double& kth) const
   {
     const std::size_t wanted = m_k - 1;
     // The margins cover the rounding of the distances of the triangle inequalities.
@@ -171,8 +172,9 @@ private:
       c.distances[j] = c.candidates[j].first;
     std::nth_element(c.distances.begin(), c.distances.begin() + std::ptrdiff_t(wanted - 1), c.distances.end());
     const double t = c.distances[wanted - 1];
+    kth = std::sqrt(t);
     const bool whole_cloud = c.superset.size() == m_index.size();
-    if(!whole_cloud && !(std::sqrt(t) + std::sqrt(m_index.squared_distance(i, c.leader)) < c.radius * (1. - 1e-9)))
+    if(!whole_cloud && !(kth + to_leader < c.radius * (1. - 1e-9)))
       return false;
     std::size_t below = 0;
     for(const auto& x : c.candidates)
@@ -187,7 +189,6 @@ private:
         break;
     }
     CGAL_assertion(c.selected.size() == wanted);
-    kth = std::sqrt(t);
     return true;
   }
 

@@ -195,6 +195,17 @@ inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions)
   return sheet_fits_pay(positions, index, CGAL::Nonlocal_smoothing::default_number_of_neighbors(positions.size()));
 }
 
+// Whether the improved variant's fits follow each point's sheet: as `choice` says, or as
+// sheet_fits_pay() measures when it says FROM_DATA. `table_k`: the paper's K for the whole cloud.
+inline bool sheet_fits_chosen(CGAL::Nonlocal_smoothing::Sheet_following choice,
+                              const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
+                              unsigned int table_k)
+{
+  if(choice == CGAL::Nonlocal_smoothing::Sheet_following::FROM_DATA)
+    return sheet_fits_pay(positions, index, table_k);
+  return choice == CGAL::Nonlocal_smoothing::Sheet_following::ALWAYS;
+}
+
 // The default patch size K on `positions` (distinct, normalised): for the improved variant with
 // sheet-following fits the rule above on the measured noise-to-spacing ratio, never above the
 // paper's table (so that the smallest cloud accepted by default stays the table's) nor above n - 1;
@@ -202,12 +213,15 @@ inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions)
 // 5.6 sigma is more than the table's patch) and for the paper's variant the paper's table by point
 // count.
 // `index`: the KD-tree of `positions` (read with the improved variant's sheet fits only).
+// `cloud_size`: the number of points the table is read for, when `positions` is a part of the cloud
+// (one tile of a run in tiles); 0 for `positions.size()`.
 template <typename ConcurrencyTag>
 unsigned int default_patch_size(CGAL::Nonlocal_smoothing::Variant variant, bool sheet_fits,
-                                const std::vector<Eigen::Vector3d>& positions, const Neighbor_index* index)
+                                const std::vector<Eigen::Vector3d>& positions, const Neighbor_index* index,
+                                std::size_t cloud_size = 0)
 {
   const std::size_t n = positions.size();
-  const unsigned int table_k = CGAL::Nonlocal_smoothing::default_number_of_neighbors(n);
+  const unsigned int table_k = CGAL::Nonlocal_smoothing::default_number_of_neighbors(cloud_size != 0 ? cloud_size : n);
   if(variant != CGAL::Nonlocal_smoothing::Variant::IMPROVED || !sheet_fits || n <= table_k)
     return table_k;
   CGAL_precondition(index != nullptr);
