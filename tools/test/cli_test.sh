@@ -336,9 +336,15 @@ summary)
   { cat in.xyz; head -12 in.xyz; } > repeated.xyz
   run "${SMALL[@]}" repeated.xyz repeated_out.xyz; expect_rc 0
   echo "$OUT" | grep -qF "points                 312 (300 distinct)" || fail "distinct points not reported: $OUT"
-  # stderr is not a terminal here: plain progress lines, no carriage returns.
-  run "${SMALL[@]}" in.xyz progress.xyz; expect_rc 0
+  # stderr is not a terminal here: plain progress lines, no carriage returns. The sequential path
+  # reports every step; with threads, a progress thread reports at its own pace, and a run of a few
+  # hundredths of a second on a loaded machine may end before it reports a step, so only the last
+  # line is certain there.
+  run "${SMALL[@]}" --sequential in.xyz progress.xyz; expect_rc 0
   expect_err "^smoothing [0-9]*0%$"
+  expect_err "^smoothing done, "
+  if grep -q $'\r' stderr.txt; then fail "carriage return in non-terminal progress"; fi
+  run "${SMALL[@]}" in.xyz progress_parallel.xyz; expect_rc 0
   expect_err "^smoothing done, "
   if grep -q $'\r' stderr.txt; then fail "carriage return in non-terminal progress"; fi
   ;;
