@@ -11,6 +11,7 @@ endfunction()
 # Stages of the paper's filter.
 nonlocal_add_test(test_rpca_traits)
 nonlocal_add_test(test_patches)
+nonlocal_add_test(test_compact_patches)
 nonlocal_add_test(test_nearest_windows)
 nonlocal_add_test(test_similar_patch_search)
 nonlocal_add_test(test_canonical_alignment)

@@ -39,7 +39,6 @@ static NL::Oriented_frame z_frame(const std::vector<Eigen::Vector3d>& p, double 
   f.mean /= double(p.size());
   f.normal = Eigen::Vector3d::UnitZ();
   f.tangent1 = Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.);
-  f.tangent2 = f.normal.cross(f.tangent1);
   return f;
 }
 
@@ -64,7 +63,7 @@ int main()
     Eigen::VectorXd b(q.size());
     for(std::size_t k = 0; k < q.size(); ++k)
     {
-      const double u = (q[k] - q[0]).dot(f.tangent1), v = (q[k] - q[0]).dot(f.tangent2);
+      const double u = (q[k] - q[0]).dot(f.tangent1), v = (q[k] - q[0]).dot(f.tangent2());
       A.row(k) << 1., u, v, u * u, u * v, v * v;
       b[k] = (q[k] - f.mean).dot(f.normal);
     }

@@ -57,7 +57,7 @@ static std::vector<double> brute_force_nearest(const std::vector<Eigen::Vector3d
 }
 
 // All windows, visiting the ranks in `ranks`' order, indexed by rank.
-static std::vector<std::vector<NL::Index> > windows_in_order(const NL::Nearest_windows& w,
+static std::vector<std::vector<NL::Index> > windows_in_order(const NL::Nearest_windows<>& w,
                                                              const std::vector<std::size_t>& ranks)
 {
   std::vector<std::vector<NL::Index> > rows(ranks.size());

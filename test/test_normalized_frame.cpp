@@ -103,6 +103,13 @@ int main()
     NL_CHECK(frame.to_input_length(0.5) == 2.5);
     NL_CHECK(frame.to_input(Point(0.1, 0.2, 0.)) == Point(0.1 * 5. + 1.5, 0.2 * 5. + 2., 0.));
     NL_CHECK(round_trip_error(frame, points) <= round_trip_tolerance);
+    // Handed over, the positions leave the frame; to_normalized() gives their bits again.
+    NL::Normalized_frame taken = frame_of(points);
+    const std::vector<Point> normalized = taken.take_points();
+    NL_CHECK(taken.points().empty() && normalized == frame.points());
+    for(std::size_t i = 0; i < points.size(); ++i)
+      for(int a = 0; a < 3; ++a)
+        NL_CHECK(same_bits(taken.to_normalized(points[i])[a], normalized[i][a]));
   }
 
   // Where the direct formulas neither overflow nor underflow, the frame gives their bits.

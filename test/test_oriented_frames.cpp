@@ -43,8 +43,8 @@ int main()
     NL_CHECK_NEAR(std::abs(f.normal.dot(n)), 1., 1e-12);
     NL_CHECK_NEAR(std::abs(f.tangent1.dot(a)), 1., 1e-12); // the larger spread is along a
     NL_CHECK_NEAR(f.tangent1.norm(), 1., 1e-12);
-    NL_CHECK_NEAR(f.tangent2.norm(), 1., 1e-12);
-    NL_CHECK_NEAR(f.normal.cross(f.tangent1).dot(f.tangent2), 1., 1e-12);
+    NL_CHECK_NEAR(f.tangent2().norm(), 1., 1e-12);
+    NL_CHECK_NEAR(f.normal.cross(f.tangent1).dot(f.tangent2()), 1., 1e-12);
     NL_CHECK((f.mean - Eigen::Vector3d(1., 1., 1.)).norm() < 1e-12);
   }
 
@@ -70,7 +70,7 @@ int main()
       const Eigen::Vector3d c = i < 600 ? c1 : c2;
       if(frames[i].normal.dot(p[i] - c) > 0.)
         ++outwards;
-      NL_CHECK_NEAR(frames[i].normal.cross(frames[i].tangent1).dot(frames[i].tangent2), 1., 1e-9);
+      NL_CHECK_NEAR(frames[i].normal.cross(frames[i].tangent1).dot(frames[i].tangent2()), 1., 1e-9);
     }
     NL_CHECK(outwards == p.size());
 

@@ -21,7 +21,6 @@ static NL::Oriented_frame frame_of(const std::vector<Eigen::Vector3d>& p, const 
   f.mean /= double(p.size());
   f.normal = normal.normalized();
   f.tangent1 = (Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(f.normal) * f.normal).normalized();
-  f.tangent2 = f.normal.cross(f.tangent1);
   return f;
 }
 
@@ -64,7 +63,7 @@ static void sheet_fit_keeps_to_the_centres_plane()
   NL_CHECK_NEAR(fit.fitted_height, -1., 1e-9);
   NL_CHECK_NEAR(fit.rms_residual, 0., 1e-9);
   // The fitted quadric is the plane z = 0 everywhere: fitted_height_at() of any own point is -1.
-  NL_CHECK_NEAR(NL::fitted_height_at(fit, p[0], f, Eigen::Vector3d(2.5, -1.5, 0.)), -1., 1e-9);
+  NL_CHECK_NEAR(NL::fitted_height_at(fit, p[0], f, f.tangent2(), Eigen::Vector3d(2.5, -1.5, 0.)), -1., 1e-9);
   // Without sheet weights (sigma 0) the fit is the plain one, to the bit.
   const NL::Height_fit off = NL::fit_height(p, row.data(), row.data() + row.size(), 0, f, 1., NL::Sheet_weights());
   NL_CHECK(off.fitted_height == plain.fitted_height && off.rms_residual == plain.rms_residual);
@@ -95,8 +94,8 @@ static void tilt_turns_the_frame_to_the_plane()
   const Eigen::Vector3d expected = Eigen::Vector3d(-0.3, 0.2, 1.).normalized();
   NL_CHECK_NEAR((g.normal - expected).norm(), 0., 1e-9);
   NL_CHECK_NEAR(g.tangent1.dot(g.normal), 0., 1e-12);
-  NL_CHECK_NEAR(g.tangent2.dot(g.normal), 0., 1e-12);
-  NL_CHECK_NEAR(g.tangent1.cross(g.tangent2).dot(g.normal), 1., 1e-12); // right-handed
+  NL_CHECK_NEAR(g.tangent2().dot(g.normal), 0., 1e-12);
+  NL_CHECK_NEAR(g.tangent1.cross(g.tangent2()).dot(g.normal), 1., 1e-12); // right-handed
   NL_CHECK(g.mean == f.mean);
   // In the turned frame every height is the same: the refit is flat and exact.
   const NL::Height_fit again = NL::fit_height(p, row.data(), row.data() + row.size(), 0, g, 2., sheet);
@@ -187,7 +186,6 @@ static void reweighting_never_rests_a_quadric_on_six_points()
   f.mean = Eigen::Vector3d::Zero();
   f.normal = Eigen::Vector3d::UnitZ();
   f.tangent1 = Eigen::Vector3d::UnitX();
-  f.tangent2 = Eigen::Vector3d::UnitY();
   // The reweighting starts from the plane of the patch's first `core` rows: here the cluster.
   std::vector<NL::Index> rows;
   for(std::size_t i = 8; i < 14; ++i)

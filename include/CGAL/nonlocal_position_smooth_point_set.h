@@ -49,8 +49,10 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
   std::size_t i = 0;
   for(auto it = points.begin(); it != points.end(); ++it, ++i)
   {
+    const auto& before = get(point_map, *it);
+    const Eigen::Vector3d q(CGAL::to_double(before.x()), CGAL::to_double(before.y()), CGAL::to_double(before.z()));
+    sum_move += (smoothed[distinct[i]] - frame.to_normalized(q)).norm();
     const Eigen::Vector3d p = frame.to_input(smoothed[distinct[i]]);
-    sum_move += (smoothed[distinct[i]] - frame.points()[i]).norm();
     put(point_map, *it, Point(p.x(), p.y(), p.z()));
   }
   return i > 0 ? frame.to_input_length(sum_move / double(i)) : 0.;
@@ -251,8 +253,8 @@ nonlocal_position_smooth_point_set(PointRange& points,
     throw std::invalid_argument(who + "empty point range");
 
   // Normalised frame, then distinct positions: the pipelines see each position once.
-  const NL::Normalized_frame frame(points.begin(), points.end(), point_map);
-  NL::Distinct_positions distinct = NL::distinct_positions(frame.points());
+  NL::Normalized_frame frame(points.begin(), points.end(), point_map);
+  NL::Distinct_positions distinct = NL::distinct_positions(frame.take_points());
   std::vector<Eigen::Vector3d> positions = std::move(distinct.points);
   const std::size_t n = positions.size();
 

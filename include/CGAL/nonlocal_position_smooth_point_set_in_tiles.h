@@ -96,8 +96,8 @@ Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, 
                                     unsigned int window, unsigned int iterations,
                                     Sheet_following sheet_following = Sheet_following::FROM_DATA)
 {
-  const Normalized_frame frame(sample.begin(), sample.end(), CGAL::Identity_property_map<Eigen::Vector3d>());
-  const std::vector<Eigen::Vector3d> positions = distinct_positions(frame.points()).points;
+  Normalized_frame frame(sample.begin(), sample.end(), CGAL::Identity_property_map<Eigen::Vector3d>());
+  const std::vector<Eigen::Vector3d> positions = distinct_positions(frame.take_points()).points;
   const Neighbor_index index(positions);
   Tile_settings s;
   s.sheet_fits = sheet_fits_chosen(sheet_following, positions, index, CGAL::Nonlocal_smoothing::default_number_of_neighbors(n));

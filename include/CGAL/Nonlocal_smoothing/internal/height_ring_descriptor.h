@@ -92,6 +92,7 @@ inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const I
   fit.centre_height = (p - f.mean).dot(f.normal);
   const std::size_t n = std::size_t(end - begin);
   const double inv = scale > 0. ? 1. / scale : 1.;
+  const Eigen::Vector3d tangent2 = f.tangent2();
   // Patch coordinates (u, v, h) once.
   static thread_local std::vector<Eigen::Vector3d> uvh;
   uvh.resize(n);
@@ -99,7 +100,7 @@ inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const I
   for(std::size_t k = 0; k < n; ++k)
   {
     const Eigen::Vector3d d = points[begin[k]] - p;
-    const double u = d.dot(f.tangent1) * inv, v = d.dot(f.tangent2) * inv;
+    const double u = d.dot(f.tangent1) * inv, v = d.dot(tangent2) * inv;
     const double h = (points[begin[k]] - f.mean).dot(f.normal);
     uvh[k] = Eigen::Vector3d(u, v, h);
     fit.radius = (std::max)(fit.radius, std::sqrt(u * u + v * v) * scale);
@@ -182,13 +183,14 @@ inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const I
   return fit;
 }
 
-// Height of the fitted quadric of `fit` (a patch of centre `centre`, frame `f`) under point q: the
+// Height of the fitted quadric of `fit` (a patch of centre `centre`, frame `f`, whose
+// `f.tangent2()` is `tangent2`: asked for many points, it is computed once) under point q: the
 // residual of q against the centre's sheet is the height of q over f's plane minus this.
 inline double fitted_height_at(const Height_fit& fit, const Eigen::Vector3d& centre, const Oriented_frame& f,
-                               const Eigen::Vector3d& q)
+                               const Eigen::Vector3d& tangent2, const Eigen::Vector3d& q)
 {
   const Eigen::Vector3d d = q - centre;
-  const double u = d.dot(f.tangent1) * fit.inverse_scale, v = d.dot(f.tangent2) * fit.inverse_scale;
+  const double u = d.dot(f.tangent1) * fit.inverse_scale, v = d.dot(tangent2) * fit.inverse_scale;
   double s = 0.;
   const double row[6] = {1., u, v, u * u, u * v, v * v};
   for(int c = 0; c < 6; ++c)
@@ -229,12 +231,13 @@ inline Height_ring_descriptor height_ring_descriptor(const std::vector<Eigen::Ve
   std::array<double, R> sum_h{}, cnt{};
   std::array<std::array<double, H>, R> re{}, im{};
   const Eigen::Vector3d& p = points[centre];
+  const Eigen::Vector3d tangent2 = f.tangent2();
   for(const Index* it = begin; it != end; ++it)
   {
     if(*it == centre)
       continue;
     const Eigen::Vector3d d = points[*it] - p;
-    const double u = d.dot(f.tangent1), v = d.dot(f.tangent2);
+    const double u = d.dot(f.tangent1), v = d.dot(tangent2);
     const double h = (points[*it] - f.mean).dot(f.normal);
     const double rho = std::sqrt(u * u + v * v) / r0;
     std::size_t r = 0;
@@ -279,34 +282,42 @@ inline double median_radius(const std::vector<Height_fit>& fits)
 // The height fit of every patch (`fit_height()`), written into `fits` (sized to the points), one
 // unit of progress per point; false if `advance` stopped it. Rows are read up to `row_limit`
 // points (the patch's nearest points when its rows are sorted by distance).
-template <typename ConcurrencyTag, typename Advance>
-bool compute_height_fits(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+template <typename ConcurrencyTag, typename PatchRows, typename Advance>
+bool compute_height_fits(const std::vector<Eigen::Vector3d>& points, const PatchRows& patches,
                          const std::vector<Oriented_frame>& frames, const Sheet_weights& sheet,
                          Advance& advance, std::vector<Height_fit>& fits,
                          std::size_t row_limit = std::size_t(-1))
 {
   const std::size_t n = points.size();
   fits.resize(n);
-  auto row_end = [&](std::size_t i) { return patches.begin(i) + (std::min)(std::size_t(patches.sizes[i]), row_limit); };
+  // Row i up to `row_limit` points.
+  auto leading = [&](std::size_t i, std::vector<Index>& buffer)
+  {
+    const Patch_row row = patches.row(i, buffer);
+    return Patch_row(row.begin(), row.begin() + (std::min)(row.size(), row_limit));
+  };
   // The conditioning scale first (the median patch radius): it only changes rounding. Counted
   // with the fits, as one unit of progress per point.
   No_progress always;
   for_each_point<ConcurrencyTag>(n, patches.visit_order, always, [&](Index i)
   {
+    static thread_local std::vector<Index> buffer;
     double r = 0.;
-    for(const Index* it = patches.begin(i); it != row_end(i); ++it)
-      r = (std::max)(r, (points[*it] - points[i]).norm());
+    for(Index j : leading(i, buffer))
+      r = (std::max)(r, (points[j] - points[i]).norm());
     fits[i].radius = r;
   });
   const double scale = median_radius(fits);
   return for_each_point<ConcurrencyTag>(n, patches.visit_order, advance, [&](Index i)
   {
-    fits[i] = fit_height(points, patches.begin(i), row_end(i), i, frames[i], scale, sheet);
+    static thread_local std::vector<Index> buffer;
+    const Patch_row row = leading(i, buffer);
+    fits[i] = fit_height(points, row.begin(), row.end(), i, frames[i], scale, sheet);
   });
 }
 
-template <typename ConcurrencyTag>
-std::vector<Height_fit> compute_height_fits(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+template <typename ConcurrencyTag, typename PatchRows>
+std::vector<Height_fit> compute_height_fits(const std::vector<Eigen::Vector3d>& points, const PatchRows& patches,
                                             const std::vector<Oriented_frame>& frames,
                                             const Sheet_weights& sheet = Sheet_weights())
 {
@@ -318,8 +329,8 @@ std::vector<Height_fit> compute_height_fits(const std::vector<Eigen::Vector3d>& 
 
 // The descriptor of every patch and its ring counts, one unit of progress per point; false if
 // `advance` stopped it.
-template <typename ConcurrencyTag, typename Advance>
-bool compute_height_ring_descriptors(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+template <typename ConcurrencyTag, typename PatchRows, typename Advance>
+bool compute_height_ring_descriptors(const std::vector<Eigen::Vector3d>& points, const PatchRows& patches,
                                      const std::vector<Oriented_frame>& frames, double r0, Advance& advance,
                                      std::vector<Height_ring_descriptor>& descriptors,
                                      std::vector<Ring_counts>& counts,
@@ -329,14 +340,15 @@ bool compute_height_ring_descriptors(const std::vector<Eigen::Vector3d>& points,
   counts.resize(points.size());
   return for_each_point<ConcurrencyTag>(points.size(), patches.visit_order, advance, [&](Index i)
   {
-    descriptors[i] = height_ring_descriptor(points, patches.begin(i), patches.end(i), i, frames[i], r0, layout,
-                                            counts[i]);
+    static thread_local std::vector<Index> buffer;
+    const Patch_row row = patches.row(i, buffer);
+    descriptors[i] = height_ring_descriptor(points, row.begin(), row.end(), i, frames[i], r0, layout, counts[i]);
   });
 }
 
-template <typename ConcurrencyTag>
+template <typename ConcurrencyTag, typename PatchRows>
 std::vector<Height_ring_descriptor>
-compute_height_ring_descriptors(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+compute_height_ring_descriptors(const std::vector<Eigen::Vector3d>& points, const PatchRows& patches,
                                 const std::vector<Oriented_frame>& frames, double r0,
                                 std::vector<Ring_counts>& counts,
                                 const Height_ring_layout& layout = Height_ring_layout())

@@ -15,13 +15,14 @@
 #include <CGAL/Nonlocal_smoothing/internal/normal_height_update.h>
 #include <CGAL/Nonlocal_smoothing/internal/normal_noise_estimation.h>
 #include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
-#include <CGAL/Nonlocal_smoothing/internal/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/compact_patches.h>
 #include <CGAL/Nonlocal_smoothing/internal/progress.h>
 #include <CGAL/Nonlocal_smoothing/internal/sheet_frames.h>
 #include <CGAL/Nonlocal_smoothing/internal/stopwatch.h>
 
 #include <CGAL/for_each.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -60,8 +61,9 @@ inline std::size_t improved_progress_units(const Improved_settings& settings)
 // update) on normalised positions.
 // No threshold to choose: the noise level is estimated on the current positions (so later
 // iterations, seeing less noise, move less) and every scale follows it.
-// Memory: what is kept per point is the K-point patch, the frame, the fit and the descriptor; the
-// peer window (5K points) is found point by point in the update (`Nearest_windows`) and never stored.
+// Memory: what is kept per point is the K-point patch (`Compact_patches`: 2 bytes per member for
+// most members), the frame, the fit and the descriptor; the peer window (5K points) is found point
+// by point in the update (`Nearest_windows`) and never stored.
 // Progress: `improved_progress_units()` per point, inside every stage; when the callback stops the
 // run the function returns false as soon as the current stage has stopped, and `updated` is
 // unspecified. `peer_count[i]` receives the Kish effective number of peers of i, rounded.
@@ -79,13 +81,11 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Nei
   auto advance = [&progress]() { return progress.advance(); };
   Stopwatch watch;
 
-  Patches patches;
-  if(!compute_patches<ConcurrencyTag>(index, k, radius, advance, patches))
-    return false;
   // The sheet weights start from the patch's nearest points: rows by increasing distance (a radius
   // query reports them in no particular order; the k-nearest rows already are).
-  if(radius != 0.)
-    sort_patches_by_distance<ConcurrencyTag>(positions, patches);
+  Compact_patches patches;
+  if(!compute_compact_patches<ConcurrencyTag>(positions, index, k, radius, advance, patches))
+    return false;
   times.neighbors = watch.lap();
 
   std::vector<Oriented_frame> frames;
@@ -149,7 +149,7 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Nei
   param.global_mean_residual = sum / double(n);
 
   // The points are visited by rank in the patches' visit order, which the windows' blocks follow.
-  const Nearest_windows windows(index, patches, settings.window);
+  const Nearest_windows<Compact_patches> windows(index, patches, settings.window);
   updated.resize(n);
   peer_count.resize(n);
   const bool done = for_each_point<ConcurrencyTag>(n, advance, [&](Index rank)
@@ -158,8 +158,10 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Nei
     const Index i = windows.point_at(rank);
     window.resize(windows.size());
     const Index w = windows.query(rank, window.data());
+    // The window starts with the own patch, as far as it reaches.
+    const Index patch_size = (std::min)(patches.sizes[i], w);
     const Normal_height_result r = normal_height_update(i, positions, window.data(), window.data() + w,
-                                                        patches.begin(i), patches.end(i), frames, fits,
+                                                        window.data(), window.data() + patch_size, frames, fits,
                                                         descriptors, param, scratch);
     updated[i] = r.position;
     peer_count[i] = std::size_t(std::lround(r.effective_peers));

@@ -24,7 +24,9 @@ namespace internal {
 // patches' visit order (`Block_nearest_search`). A window lists the point's patch first, as the
 // patch row has it (the update leaves the own patch out as a prefix), then its other nearest
 // points in the order of the block's superset: the rows depend on the block only, so sequential
-// and parallel runs stay bitwise equal, and no sort is needed.
+// and parallel runs stay bitwise equal, and no sort is needed. `PatchRows` is `Patches` or
+// `Compact_patches`.
+template <typename PatchRows = Patches>
 class Nearest_windows
 {
   // A set of a few point indices (a patch): open addressing in a table of at least four times as
@@ -66,7 +68,7 @@ class Nearest_windows
   };
 
 public:
-  Nearest_windows(const Neighbor_index& index, const Patches& patches, unsigned int k)
+  Nearest_windows(const Neighbor_index& index, const PatchRows& patches, unsigned int k)
     : m_patches(patches), m_search(index, patches.visit_order, k)
   {}
 
@@ -83,8 +85,10 @@ public:
     const unsigned int k = size();
     std::size_t w = 0;
     static thread_local Index_set patch;
-    patch.clear(std::size_t(m_patches.end(i) - m_patches.begin(i)));
-    for(const Index* it = m_patches.begin(i); it != m_patches.end(i) && w < k; ++it)
+    static thread_local std::vector<Index> buffer;
+    const Patch_row own = m_patches.row(i, buffer);
+    patch.clear(own.size());
+    for(const Index* it = own.begin(); it != own.end() && w < k; ++it)
     {
       row[w++] = *it;
       patch.insert(*it);
@@ -100,7 +104,7 @@ public:
   }
 
 private:
-  const Patches& m_patches;
+  const PatchRows& m_patches;
   const Block_nearest_search m_search;
 };
 

@@ -113,6 +113,7 @@ normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
     }
     const double inv = 1. / (2. * param.bandwidth * 2. * double(Height_ring_layout::dimension));
     const double inv_sheet = param.sheet_tau > 0. ? 1. / (2. * param.sheet_tau * param.sheet_tau) : 0.;
+    const Eigen::Vector3d tangent2 = frames[i].tangent2();
     for(const Index* it = window_begin; it != window_end; ++it)
     {
       if(!prefix && std::binary_search(scratch.begin(), scratch.end(), *it))
@@ -123,7 +124,7 @@ normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
       if(param.sheet_tau > 0.)
       {
         const Eigen::Vector3d& q = points[*it];
-        const double r = (q - frames[i].mean).dot(frames[i].normal) - fitted_height_at(fi, points[i], frames[i], q);
+        const double r = (q - frames[i].mean).dot(frames[i].normal) - fitted_height_at(fi, points[i], frames[i], tangent2, q);
         w *= std::exp(-r * r * inv_sheet);
       }
       sw += w; sw2 += w * w;

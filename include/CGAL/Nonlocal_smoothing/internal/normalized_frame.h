@@ -15,6 +15,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 /// \cond SKIP_IN_MANUAL
@@ -87,8 +88,16 @@ public:
   double diagonal() const { return std::ldexp(m_scaled_diagonal, m_exponent); }
   const Eigen::Vector3d& center() const { return m_center; }
 
-  // The input in the normalised frame, in input order.
+  // The input in the normalised frame, in input order; empty once handed over by `take_points()`,
+  // so that the frame does not keep a copy of the cloud (`to_normalized()` of an input point gives
+  // the same bits again).
   const std::vector<Eigen::Vector3d>& points() const { return m_points; }
+  std::vector<Eigen::Vector3d> take_points()
+  {
+    std::vector<Eigen::Vector3d> points;
+    points.swap(m_points);
+    return points;
+  }
 
   // |p - centre| never exceeds the largest double and scaling by a power of two is exact, so every
   // input point has a normalised position, with the input's relative precision.

@@ -27,13 +27,15 @@ namespace internal {
 // The PCA frame of a patch: its mean, the normal (smallest-eigenvalue eigenvector) and a
 // right-handed tangent basis (tangent1 = largest-eigenvalue eigenvector, tangent2 = normal x
 // tangent1). Only the normal's sign matters to the height-based components; it is what
-// `mst_orient_frames()` makes consistent over the cloud.
+// `mst_orient_frames()` makes consistent over the cloud. tangent2 is computed, not stored (24 bytes
+// per point less): every frame, the flipped and tilted ones too, has exactly this tangent2.
 struct Oriented_frame
 {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   Eigen::Vector3d tangent1 = Eigen::Vector3d::UnitX();
-  Eigen::Vector3d tangent2 = Eigen::Vector3d::UnitY();
+
+  Eigen::Vector3d tangent2() const { return normal.cross(tangent1).normalized(); }
 };
 
 inline Oriented_frame pca_frame(const std::vector<Eigen::Vector3d>& points, const Index* begin, const Index* end)
@@ -53,24 +55,25 @@ inline Oriented_frame pca_frame(const std::vector<Eigen::Vector3d>& points, cons
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(c);
   f.normal = solver.eigenvectors().col(0).normalized();
   f.tangent1 = solver.eigenvectors().col(2).normalized();
-  f.tangent2 = f.normal.cross(f.tangent1).normalized();
   return f;
 }
 
 // The PCA frame of every patch, one unit of progress per point; false if `advance` stopped it.
-template <typename ConcurrencyTag, typename Advance>
-bool compute_pca_frames(const std::vector<Eigen::Vector3d>& points, const Patches& patches, Advance& advance,
+template <typename ConcurrencyTag, typename PatchRows, typename Advance>
+bool compute_pca_frames(const std::vector<Eigen::Vector3d>& points, const PatchRows& patches, Advance& advance,
                         std::vector<Oriented_frame>& frames)
 {
   frames.resize(points.size());
   return for_each_point<ConcurrencyTag>(points.size(), patches.visit_order, advance, [&](Index i)
   {
-    frames[i] = pca_frame(points, patches.begin(i), patches.end(i));
+    static thread_local std::vector<Index> buffer;
+    const Patch_row row = patches.row(i, buffer);
+    frames[i] = pca_frame(points, row.begin(), row.end());
   });
 }
 
-template <typename ConcurrencyTag>
-std::vector<Oriented_frame> compute_pca_frames(const std::vector<Eigen::Vector3d>& points, const Patches& patches)
+template <typename ConcurrencyTag, typename PatchRows>
+std::vector<Oriented_frame> compute_pca_frames(const std::vector<Eigen::Vector3d>& points, const PatchRows& patches)
 {
   std::vector<Oriented_frame> frames;
   No_progress always;
@@ -91,14 +94,16 @@ struct Riemannian_graph
   const Index* end(std::size_t i) const { return neighbors.data() + offsets[i + 1]; }
 };
 
-template <typename ConcurrencyTag>
-Riemannian_graph riemannian_graph(const Patches& patches, unsigned int graph_k)
+template <typename ConcurrencyTag, typename PatchRows>
+Riemannian_graph riemannian_graph(const PatchRows& patches, unsigned int graph_k)
 {
   const std::size_t n = patches.size();
+  std::vector<Index> buffer; // the rows are read sequentially
   auto out_edges = [&](std::size_t i, auto&& visit)
   {
     unsigned int taken = 0;
-    for(const Index* it = patches.begin(i); it != patches.end(i) && taken < graph_k; ++it)
+    const Patch_row row = patches.row(i, buffer);
+    for(const Index* it = row.begin(); it != row.end() && taken < graph_k; ++it)
       if(*it != Index(i))
       {
         visit(*it);
@@ -144,8 +149,7 @@ Riemannian_graph riemannian_graph(const Patches& patches, unsigned int graph_k)
 
 inline void flip(Oriented_frame& f)
 {
-  f.normal = -f.normal;
-  f.tangent2 = -f.tangent2; // stays right-handed
+  f.normal = -f.normal; // tangent2 = normal x tangent1 turns with it: the frame stays right-handed
 }
 
 // Hoppe-style consistent orientation of the frames' normals from positions only (the rule of
@@ -157,8 +161,8 @@ inline void flip(Oriented_frame& f)
 // (outwards on a closed surface). Ties are broken by index, so the result is deterministic.
 // Returns the number of connected components. One unit of progress per point; when `advance`
 // returns false the orientation stops there (the frames are then partly oriented).
-template <typename ConcurrencyTag = CGAL::Sequential_tag, typename Advance = No_progress>
-std::size_t mst_orient_frames(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename PatchRows = Patches, typename Advance = No_progress>
+std::size_t mst_orient_frames(const std::vector<Eigen::Vector3d>& points, const PatchRows& patches,
                               std::vector<Oriented_frame>& frames, unsigned int graph_k = 10,
                               Advance&& advance = Advance())
 {

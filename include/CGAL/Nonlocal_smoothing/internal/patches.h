@@ -21,6 +21,20 @@ namespace CGAL {
 namespace Nonlocal_smoothing {
 namespace internal {
 
+// A row of patch indices, [begin, end).
+class Patch_row
+{
+public:
+  Patch_row(const Index* begin, const Index* end) : m_begin(begin), m_end(end) {}
+  const Index* begin() const { return m_begin; }
+  const Index* end() const { return m_end; }
+  std::size_t size() const { return std::size_t(m_end - m_begin); }
+
+private:
+  const Index* m_begin;
+  const Index* m_end;
+};
+
 // The local patch of every point: the indices of its K nearest neighbours, the point itself first
 // (the paper's M includes the central point). Rows have a fixed stride K; with a neighbourhood
 // radius a row may be shorter, so each row keeps its own size.
@@ -37,6 +51,8 @@ struct Patches
   std::size_t size() const { return sizes.size(); }
   const Index* begin(std::size_t i) const { return indices.data() + i * stride; }
   const Index* end(std::size_t i) const { return begin(i) + sizes[i]; }
+  // Row i; the stages read rows through this, with a buffer that `Compact_patches` decodes into.
+  Patch_row row(std::size_t i, std::vector<Index>& /* buffer */) const { return Patch_row(begin(i), end(i)); }
 };
 
 // Patches of every point with K points each (the point and its K-1 nearest neighbours); with
@@ -85,22 +101,28 @@ inline Patches leading_patches(const Patches& wider, unsigned int k)
   return patches;
 }
 
-// Sorts every row of `patches` but its first entry (the central point) by increasing distance to the
-// central point, ties by index, so that a row's leading entries are its nearest points.
+// Sorts the entries of `row` (of `size` entries, the central point `centre` first) but the first by
+// increasing distance to the central point, ties by index, so that its leading entries are its
+// nearest points.
+inline void sort_row_by_distance(const std::vector<Eigen::Vector3d>& points, Index centre, Index* row, Index size)
+{
+  const Eigen::Vector3d& c = points[centre];
+  if(size > 1)
+    std::sort(row + 1, row + size, [&](Index a, Index b)
+    {
+      const double da = (points[a] - c).squaredNorm(), db = (points[b] - c).squaredNorm();
+      return da < db || (da == db && a < b);
+    });
+}
+
+// Every row of `patches` sorted by `sort_row_by_distance()`.
 template <typename ConcurrencyTag>
 void sort_patches_by_distance(const std::vector<Eigen::Vector3d>& points, Patches& patches)
 {
   No_progress always;
   for_each_point<ConcurrencyTag>(points.size(), always, [&](Index i)
   {
-    Index* row = patches.indices.data() + std::size_t(i) * patches.stride;
-    const Eigen::Vector3d& c = points[i];
-    if(patches.sizes[i] > 1)
-      std::sort(row + 1, row + patches.sizes[i], [&](Index a, Index b)
-      {
-        const double da = (points[a] - c).squaredNorm(), db = (points[b] - c).squaredNorm();
-        return da < db || (da == db && a < b);
-      });
+    sort_row_by_distance(points, i, patches.indices.data() + std::size_t(i) * patches.stride, patches.sizes[i]);
   });
 }
 

@@ -33,7 +33,7 @@ inline Oriented_frame tilt_frame(const Oriented_frame& f, const Height_fit& fit)
 {
   const double b = fit.coefficients[1] * fit.inverse_scale, c = fit.coefficients[2] * fit.inverse_scale;
   Oriented_frame g = f;
-  const Eigen::Vector3d n = f.normal - b * f.tangent1 - c * f.tangent2;
+  const Eigen::Vector3d n = f.normal - b * f.tangent1 - c * f.tangent2();
   const double len = n.norm();
   if(!(len > 0.) || !std::isfinite(len))
     return g;
@@ -42,15 +42,14 @@ inline Oriented_frame tilt_frame(const Oriented_frame& f, const Height_fit& fit)
   if(!(t.norm() > 0.))
     return f;
   g.tangent1 = t.normalized();
-  g.tangent2 = g.normal.cross(g.tangent1).normalized();
   return g;
 }
 
 // Sheet-following fits of every patch (`Sheet_weights`), with the frames turned to each fit's
 // tangent plane and fitted again, `tilts` times. `sheet.sigma` is the noise that sets the weights.
 // One unit of progress per point and fit (1 + tilts); false if `advance` stopped it.
-template <typename ConcurrencyTag, typename Advance>
-bool compute_sheet_fits(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+template <typename ConcurrencyTag, typename PatchRows, typename Advance>
+bool compute_sheet_fits(const std::vector<Eigen::Vector3d>& points, const PatchRows& patches,
                         std::vector<Oriented_frame>& frames, const Sheet_weights& sheet, unsigned int tilts,
                         Advance& advance, std::vector<Height_fit>& fits)
 {
@@ -66,8 +65,8 @@ bool compute_sheet_fits(const std::vector<Eigen::Vector3d>& points, const Patche
   return true;
 }
 
-template <typename ConcurrencyTag>
-std::vector<Height_fit> compute_sheet_fits(const std::vector<Eigen::Vector3d>& points, const Patches& patches,
+template <typename ConcurrencyTag, typename PatchRows>
+std::vector<Height_fit> compute_sheet_fits(const std::vector<Eigen::Vector3d>& points, const PatchRows& patches,
                                            std::vector<Oriented_frame>& frames, const Sheet_weights& sheet,
                                            unsigned int tilts)
 {

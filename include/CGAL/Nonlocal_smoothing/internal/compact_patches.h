@@ -1,0 +1,119 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_COMPACT_PATCHES_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_COMPACT_PATCHES_H
+
+#include <CGAL/Nonlocal_smoothing/internal/indices.h>
+#include <CGAL/Nonlocal_smoothing/internal/neighbor_index.h>
+#include <CGAL/Nonlocal_smoothing/internal/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/point_loop.h>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <vector>
+
+/// \cond SKIP_IN_MANUAL
+namespace CGAL {
+namespace Nonlocal_smoothing {
+namespace internal {
+
+// The patches of `Patches` in half the memory, for the improved variant, whose patches are the
+// largest per-point state (K = 120 indices, 480 bytes, on large noisy clouds).
+//
+// A patch member j of point i is stored as the difference of their ranks in the visit order (a
+// Hilbert sort): neighbours in space are mostly neighbours on the curve, so the difference fits in
+// 16 bits for about 95% of the members at 1M points (98% at 100k). The others, where the patch
+// crosses the border of two distant stretches of the curve, take the escape value and are stored in
+// full in an overflow array. A row is decoded in order into a buffer, so the rows keep the order of
+// `Patches` (by increasing distance) and every stage reads exactly the indices it read before.
+struct Compact_patches
+{
+  static constexpr std::int16_t escape = (std::numeric_limits<std::int16_t>::min)();
+
+  std::size_t stride = 0;
+  std::vector<Index> visit_order;    // the Hilbert order of `Patches::visit_order`
+  std::vector<Index> rank;           // rank[visit_order[r]] = r
+  std::vector<std::int16_t> deltas;  // size() * stride: rank of the member minus rank of the centre, or `escape`
+  std::vector<Index> sizes;          // one per point
+  std::vector<Index> overflow_begin; // where the escaped members of row i start in `overflow`
+  std::vector<Index> overflow;
+
+  std::size_t size() const { return sizes.size(); }
+
+  // Row i, decoded into `buffer` (resized as needed).
+  Patch_row row(std::size_t i, std::vector<Index>& buffer) const
+  {
+    const Index n = sizes[i];
+    if(buffer.size() < stride)
+      buffer.resize(stride);
+    const std::int16_t* d = deltas.data() + i * stride;
+    const Index* escaped = overflow.data() + overflow_begin[i];
+    const std::int64_t base = rank[i];
+    for(Index c = 0; c < n; ++c)
+      buffer[c] = d[c] == escape ? *escaped++ : visit_order[std::size_t(base + d[c])];
+    return Patch_row(buffer.data(), buffer.data() + n);
+  }
+};
+
+// The patches of `compute_patches()` (sorted by distance when `radius` > 0, as
+// `sort_patches_by_distance()` sorts them), stored compactly. One unit of progress per point;
+// returns false if `advance` stopped it.
+template <typename ConcurrencyTag, typename Advance>
+bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const Neighbor_index& index,
+                             unsigned int k, double radius, Advance& advance, Compact_patches& patches)
+{
+  const std::size_t n = index.size();
+  patches.stride = k;
+  patches.visit_order = index.spatial_order();
+  patches.rank.assign(n, 0);
+  for(std::size_t r = 0; r < n; ++r)
+    patches.rank[patches.visit_order[r]] = Index(r);
+  patches.deltas.assign(n * k, 0);
+  patches.sizes.assign(n, 0);
+  patches.overflow_begin.assign(n, 0);
+  patches.overflow.clear();
+  std::mutex overflow_mutex;
+  return for_each_point<ConcurrencyTag>(n, patches.visit_order, advance, [&](Index i)
+  {
+    static thread_local std::vector<Index> row, escaped;
+    row.resize(k);
+    const Index size = index.query(i, k, radius, row.data());
+    if(radius != 0.)
+      sort_row_by_distance(points, i, row.data(), size);
+    patches.sizes[i] = size;
+    std::int16_t* d = patches.deltas.data() + std::size_t(i) * k;
+    const std::int64_t base = patches.rank[i];
+    escaped.clear();
+    for(Index c = 0; c < size; ++c)
+    {
+      const std::int64_t delta = std::int64_t(patches.rank[row[c]]) - base;
+      if(delta > (std::numeric_limits<std::int16_t>::max)() || delta <= Compact_patches::escape)
+      {
+        d[c] = Compact_patches::escape;
+        escaped.push_back(row[c]);
+      }
+      else
+        d[c] = std::int16_t(delta);
+    }
+    if(!escaped.empty())
+    {
+      const std::lock_guard<std::mutex> lock(overflow_mutex);
+      if(patches.overflow.size() + escaped.size() > (std::numeric_limits<Index>::max)())
+        throw std::length_error("nonlocal smoothing: the patches' overflow exceeds the 32-bit index type");
+      patches.overflow_begin[i] = Index(patches.overflow.size());
+      patches.overflow.insert(patches.overflow.end(), escaped.begin(), escaped.end());
+    }
+  });
+}
+
+} // namespace internal
+} // namespace Nonlocal_smoothing
+} // namespace CGAL
+/// \endcond
+
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_COMPACT_PATCHES_H
