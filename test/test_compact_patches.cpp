@@ -3,21 +3,12 @@
 // that some members lie more than 32767 ranks from their centre on the Hilbert curve (stored in
 // the overflow) and on small clouds where none do; sequential and parallel encodings agree.
 #include <CGAL/Nonlocal_smoothing/internal/compact_patches.h>
+#include "random_clouds.h"
 #include "test_support.h"
 
 #include <random>
 
 namespace NL = CGAL::Nonlocal_smoothing::internal;
-
-static std::vector<Eigen::Vector3d> random_points(std::size_t n, unsigned seed)
-{
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1., 1.);
-  std::vector<Eigen::Vector3d> p(n);
-  for(auto& q : p)
-    q = Eigen::Vector3d(u(rng), u(rng), u(rng));
-  return p;
-}
 
 // Number of rows of `compact` that differ from those of `plain`.
 static std::size_t rows_differing(const NL::Compact_patches& compact, const NL::Patches& plain)
@@ -73,15 +64,15 @@ static void check_cloud(const std::vector<Eigen::Vector3d>& pts, unsigned int k,
 int main()
 {
   // 100k points in a cube: patches near the borders of the curve's large cells reach far ranks.
-  const std::vector<Eigen::Vector3d> big = random_points(100000, 3);
+  const std::vector<Eigen::Vector3d> big = random_cube_points(100000, 3);
   check_cloud(big, 24, 0., true);
   check_cloud(big, 24, 0.03, true);
   // Fewer than 32768 points: every member fits in 16 bits.
-  const std::vector<Eigen::Vector3d> small = random_points(2000, 5);
+  const std::vector<Eigen::Vector3d> small = random_cube_points(2000, 5);
   check_cloud(small, 16, 0., false);
   check_cloud(small, 40, 0.15, false);
   // Fewer points than K: rows as short as the cloud.
-  check_cloud(random_points(5, 7), 8, 0., false);
+  check_cloud(random_cube_points(5, 7), 8, 0., false);
 
   // A stop from the progress callback is reported.
   const NL::Neighbor_index index(small);

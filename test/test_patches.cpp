@@ -3,6 +3,7 @@
 // points of a wider patch are the narrower patch. Distinct but degenerate clouds of 200k points
 // (a grid, a line, a line through every binade) keep the KD-tree shallow enough for a small stack.
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
+#include "random_clouds.h"
 #include "test_support.h"
 
 #include <algorithm>
@@ -15,16 +16,6 @@
 #endif
 
 namespace NL = CGAL::Nonlocal_smoothing::internal;
-
-static std::vector<Eigen::Vector3d> random_points(std::size_t n, unsigned seed)
-{
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1., 1.);
-  std::vector<Eigen::Vector3d> p(n);
-  for(auto& q : p)
-    q = Eigen::Vector3d(u(rng), u(rng), u(rng));
-  return p;
-}
 
 // Runs `f` on a thread with a 1 MB stack, a quarter of a TBB worker's on 64-bit.
 static void run_on_small_stack(const std::function<void()>& f)
@@ -121,7 +112,7 @@ static void degenerate_clouds()
 
 int main()
 {
-  const std::vector<Eigen::Vector3d> pts = random_points(400, 1);
+  const std::vector<Eigen::Vector3d> pts = random_cube_points(400, 1);
   const unsigned k = 12;
   const NL::Patches patches = NL::compute_patches<CGAL::Sequential_tag>(pts, k, 0.);
   NL_CHECK(patches.size() == pts.size());
@@ -147,7 +138,7 @@ int main()
 
   // Duplicates: every point of a 5-fold duplicated cloud still heads its own patch.
   std::vector<Eigen::Vector3d> dup;
-  for(const auto& p : random_points(50, 2))
+  for(const auto& p : random_cube_points(50, 2))
     for(int c = 0; c < 5; ++c)
       dup.push_back(p);
   const NL::Patches dp = NL::compute_patches<CGAL::Sequential_tag>(dup, 8, 0.);

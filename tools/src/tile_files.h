@@ -46,8 +46,9 @@ struct Tile_request
   std::optional<std::uint64_t> max_memory_bytes;
 };
 
-// The memory a tile needs per point (halo included): the call's state (about 720 bytes a point,
-// measured by benchmark/run_scan_speed.sh), the tile's points and indices (33 bytes), and a margin.
+// The memory a tile needs per point (halo included): the call's state (about 730-740 bytes a point
+// with the default K, measured by benchmark/run_scan_speed.sh), the tile's points and indices
+// (33 bytes), and a margin.
 constexpr std::uint64_t tile_bytes_per_point = 800;
 // What the tool holds besides the tile: the program and its libraries (the sample the tiles are
 // cut from, at most 2^20 points, is freed before the tiles run).
