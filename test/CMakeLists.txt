@@ -30,9 +30,10 @@ nonlocal_add_test(test_normal_height_update)
 # The improved variant's scale from the data and its sheet-following fits.
 nonlocal_add_test(test_data_scale)
 nonlocal_add_test(test_sheet_frames)
-# Shared by both pipelines: repeated positions, progress.
+# Shared by both pipelines: repeated positions, progress; the improved variant's storage order.
 nonlocal_add_test(test_normalized_frame)
 nonlocal_add_test(test_distinct_positions)
+nonlocal_add_test(test_hilbert_order)
 nonlocal_add_test(test_progress)
 nonlocal_add_test(test_point_loop)
 # The public function.

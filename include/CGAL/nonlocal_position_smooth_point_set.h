@@ -10,6 +10,7 @@
 #include <CGAL/Nonlocal_smoothing/parameters.h>
 #include <CGAL/Nonlocal_smoothing/statistics.h>
 #include <CGAL/Nonlocal_smoothing/internal/distinct_positions.h>
+#include <CGAL/Nonlocal_smoothing/internal/hilbert_order.h>
 #include <CGAL/Nonlocal_smoothing/internal/improved_pipeline.h>
 #include <CGAL/Nonlocal_smoothing/internal/normalized_frame.h>
 #include <CGAL/Nonlocal_smoothing/internal/paper_pipeline.h>
@@ -252,9 +253,12 @@ nonlocal_position_smooth_point_set(PointRange& points,
   if(points.begin() == points.end())
     throw std::invalid_argument(who + "empty point range");
 
-  // Normalised frame, then distinct positions: the pipelines see each position once.
+  // Normalised frame, then distinct positions: the pipelines see each position once (the improved
+  // variant's in the order in which it visits them).
   NL::Normalized_frame frame(points.begin(), points.end(), point_map);
   NL::Distinct_positions distinct = NL::distinct_positions(frame.take_points());
+  if(variant == Variant::IMPROVED)
+    NL::sort_along_hilbert_curve(distinct);
   std::vector<Eigen::Vector3d> positions = std::move(distinct.points);
   const std::size_t n = positions.size();
 

@@ -6,6 +6,8 @@
 
 #include <CGAL/license/Point_set_processing_3.h>
 
+#include <CGAL/Nonlocal_smoothing/internal/indices.h>
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -25,12 +27,12 @@ namespace internal {
 struct Distinct_positions
 {
   std::vector<Eigen::Vector3d> points;     // distinct positions, in the order of first occurrence
-  std::vector<std::size_t> representative; // per input point, its position in `points`; empty if
-                                           // there was no repeat (then input i is points[i])
+  std::vector<Index> representative; // per input point, its position in `points`; empty if there
+                                     // was no repeat (then input i is points[i])
 
-  std::size_t operator[](std::size_t input) const
+  Index operator[](std::size_t input) const
   {
-    return representative.empty() ? input : representative[input];
+    return representative.empty() ? Index(input) : representative[input];
   }
 };
 
@@ -78,7 +80,9 @@ inline Distinct_positions distinct_positions(std::vector<Eigen::Vector3d> positi
   {
     if(first[i] == i)
     {
-      result.representative[i] = result.points.size();
+      // Beyond the 32-bit indices this wraps; the public function's size check rejects such a cloud
+      // before the map is read.
+      result.representative[i] = Index(result.points.size());
       result.points.push_back(positions[i]);
     }
     else

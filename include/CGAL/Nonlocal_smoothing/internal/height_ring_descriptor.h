@@ -239,17 +239,25 @@ inline Height_ring_descriptor height_ring_descriptor(const std::vector<Eigen::Ve
     const Eigen::Vector3d d = points[*it] - p;
     const double u = d.dot(f.tangent1), v = d.dot(tangent2);
     const double h = (points[*it] - f.mean).dot(f.normal);
-    const double rho = std::sqrt(u * u + v * v) / r0;
+    const double tangential = std::sqrt(u * u + v * v);
+    const double rho = tangential / r0;
     std::size_t r = 0;
     while(r + 1 < R && rho >= layout.edges[r + 1])
       ++r;
     sum_h[r] += h;
     cnt[r] += 1.;
-    const double phi = std::atan2(v, u);
+    // e^{i q phi} as the q-th power of (u + i v) / |(u, v)|, without the angle: an atan2 and a
+    // sincos per harmonic were 9% of the default call's time. A point over the centre (no
+    // direction) counts as phi = 0.
+    const double c1 = tangential > 0. ? u / tangential : 1., s1 = tangential > 0. ? v / tangential : 0.;
+    double c = c1, s = s1;
     for(std::size_t q = 0; q < H; ++q)
     {
-      re[r][q] += h * std::cos(double(q + 1) * phi);
-      im[r][q] += h * std::sin(double(q + 1) * phi);
+      re[r][q] += h * c;
+      im[r][q] += h * s;
+      const double next = c * c1 - s * s1;
+      s = s * c1 + c * s1;
+      c = next;
     }
   }
   Height_ring_descriptor d{};

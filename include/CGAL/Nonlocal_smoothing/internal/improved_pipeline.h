@@ -196,6 +196,10 @@ bool improved_pipeline(std::vector<Eigen::Vector3d>& positions, const Improved_s
     is.times.neighbors += build;
     record_iteration(positions, updated, peer_count, frame, is);
     positions.swap(updated);
+    // The previous positions and the peer counts are not needed before the next update, where
+    // they would be the peak's 32 bytes per point too many.
+    std::vector<Eigen::Vector3d>().swap(updated);
+    std::vector<std::size_t>().swap(peer_count);
     stats.iterations.push_back(is);
     ++stats.iterations_done;
   }

@@ -4,15 +4,13 @@
 #ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_NEIGHBOR_INDEX_H
 #define CGAL_NONLOCAL_SMOOTHING_INTERNAL_NEIGHBOR_INDEX_H
 
+#include <CGAL/Nonlocal_smoothing/internal/hilbert_order.h>
 #include <CGAL/Nonlocal_smoothing/internal/indices.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/property_map.h>
 #include <CGAL/Point_set_processing_3/internal/Neighbor_query.h>
-#include <CGAL/hilbert_sort.h>
-#include <CGAL/Spatial_sort_traits_adapter_3.h>
 
 #include <boost/iterator/function_output_iterator.hpp>
-#include <boost/property_map/property_map.hpp>
 
 #include <Eigen/Core>
 
@@ -45,18 +43,11 @@ public:
 
   double squared_distance(Index a, Index b) const { return CGAL::squared_distance(m_points[a], m_points[b]); }
 
-  // The indices sorted along a Hilbert curve (`CGAL::hilbert_sort()`; not `spatial_sort()`, whose
-  // multiscale rounds put far-apart points next to each other): a visit order for the stages.
+  // The indices sorted along a Hilbert curve: a visit order for the stages.
   std::vector<Index> spatial_order() const
   {
-    std::vector<Index> order(m_points.size());
-    for(std::size_t i = 0; i < order.size(); ++i)
-      order[i] = Index(i);
-    // Keyed by Index: the sort's traits take the key type of their map for the sorted values.
-    typedef boost::iterator_property_map<const Point*, boost::typed_identity_property_map<Index>, Point, const Point&> Map;
-    typedef CGAL::Spatial_sort_traits_adapter_3<Kernel, Map> Traits;
-    CGAL::hilbert_sort(order.begin(), order.end(), Traits(Map(m_points.data())));
-    return order;
+    const Point* points = m_points.data();
+    return hilbert_order(m_points.size(), [points](Index i) { return points[i]; });
   }
 
   // The patch of point i in `row` (room for k entries), i first: i and its k-1 nearest neighbours

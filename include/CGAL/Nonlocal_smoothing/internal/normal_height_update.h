@@ -118,15 +118,17 @@ normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
     {
       if(!prefix && std::binary_search(scratch.begin(), scratch.end(), *it))
         continue;
-      double w = param.peers == Normal_height_peers::SIMILAR
-                   ? std::exp(-squared_distance(descriptors[i], descriptors[*it]) * inv)
-                   : 1.;
+      // The descriptor and sheet weights multiply: one exp of the sum of their exponents.
+      double exponent = param.peers == Normal_height_peers::SIMILAR
+                          ? squared_distance(descriptors[i], descriptors[*it]) * inv
+                          : 0.;
       if(param.sheet_tau > 0.)
       {
         const Eigen::Vector3d& q = points[*it];
         const double r = (q - frames[i].mean).dot(frames[i].normal) - fitted_height_at(fi, points[i], frames[i], tangent2, q);
-        w *= std::exp(-r * r * inv_sheet);
+        exponent += r * r * inv_sheet;
       }
+      const double w = std::exp(-exponent);
       sw += w; sw2 += w * w;
       swr += w * (fits[*it].centre_height - fits[*it].fitted_height);
     }
