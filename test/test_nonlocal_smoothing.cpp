@@ -1,5 +1,6 @@
 // The whole filter, both variants: point types and property maps, kernels, equivariance, iteration
-// schemes, the cap, the callback, repeated points, the per-variant parameters and bad input.
+// schemes, the cap, the callback, repeated points, the per-variant parameters, bad input and (improved
+// variant) the order of the input.
 // Sequential == parallel to the bit is test_sequential_equals_parallel.cpp.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
@@ -507,8 +508,32 @@ static void sheet_following_from_the_data()
   }
 }
 
+// The improved variant sorts the points along a Hilbert curve before it starts: the same cloud in
+// another order gives the same result to the bit, point for point (no two points of this cloud
+// share a coordinate, which the sort could order either way).
+static void input_order()
+{
+  std::cout << "-- the improved variant and the order of the input" << std::endl;
+  const std::vector<Point> pts = noisy_sphere(3000, 0.02, 31);
+  std::vector<std::size_t> perm(pts.size());
+  for(std::size_t i = 0; i < perm.size(); ++i)
+    perm[i] = i;
+  std::shuffle(perm.begin(), perm.end(), std::mt19937(8));
+  std::vector<Point> shuffled;
+  for(std::size_t i : perm)
+    shuffled.push_back(pts[i]);
+  const std::vector<Point> a = smoothed(pts, CGAL::parameters::default_values());
+  const std::vector<Point> b = smoothed(shuffled, CGAL::parameters::default_values());
+  bool same = true;
+  for(std::size_t i = 0; i < perm.size(); ++i)
+    same = same && b[i] == a[perm[i]];
+  NL_CHECK(same);
+  NL_CHECK(max_distance(a, pts) > 0.);
+}
+
 int main()
 {
+  input_order();
   sheet_following_from_the_data();
   quality_and_statistics();
   schemes_and_cap();

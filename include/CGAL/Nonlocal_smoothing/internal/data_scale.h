@@ -81,7 +81,9 @@ Data_scale estimate_data_scale(const std::vector<Eigen::Vector3d>& positions)
 //    plain quadric's RMS residual m satisfies m^2 = sigma^2 (R^2 - 3 sigma^2) / (R^2 - sigma^2);
 //  - the K points of the ball cover the disc pi (R^2 - sigma^2) of the surface, so the spacing is
 //    sqrt(pi (R^2 - sigma^2) / K).
-// R is the median over `samples` points at a regular stride, m a low quantile (the lower decile,
+// R is the median over `samples` points at a regular stride of `positions` (which the public
+// function stores in Hilbert order, so that the samples spread evenly over the shape whatever the
+// order of the input), m a low quantile (the lower decile,
 // divided by that quantile of the RMS of Gaussian noise, about 1 + z_q / sqrt(2 (K - 6)) for
 // K - 6 degrees of freedom): the balls of points near a part of the shape thinner than the ball
 // (a fin, a wall) take in the shape as well as the noise, and on shapes made mostly of such parts
