@@ -1,24 +1,37 @@
 // The improved variant's compact patches (`Compact_patches`): every row decodes to the row of
-// `Patches` (same indices, same order), for k-nearest and radius patches, on a cloud large enough
+// `Patches` (the same indices; the same order for radius patches, and for k-nearest patches the
+// same `sorted_patch_prefix` leading members, the nearest), for k-nearest and radius patches, on a
+// cloud large enough
 // that some members lie more than 32767 ranks from their centre on the Hilbert curve (stored in
 // the overflow) and on small clouds where none do; sequential and parallel encodings agree.
 #include <CGAL/Nonlocal_smoothing/internal/compact_patches.h>
 #include "random_clouds.h"
 #include "test_support.h"
 
+#include <algorithm>
 #include <random>
 
 namespace NL = CGAL::Nonlocal_smoothing::internal;
 
-// Number of rows of `compact` that differ from those of `plain`.
-static std::size_t rows_differing(const NL::Compact_patches& compact, const NL::Patches& plain)
+// Number of rows of `compact` that differ from those of `plain`: in their first `ordered` entries,
+// or in the set of the others.
+static std::size_t rows_differing(const NL::Compact_patches& compact, const NL::Patches& plain, std::size_t ordered)
 {
   std::size_t wrong = 0;
   std::vector<NL::Index> buffer;
   for(std::size_t i = 0; i < plain.size(); ++i)
   {
     const NL::Patch_row row = compact.row(i, buffer);
-    if(row.size() != plain.sizes[i] || !std::equal(row.begin(), row.end(), plain.begin(i)))
+    if(row.size() != plain.sizes[i])
+    {
+      ++wrong;
+      continue;
+    }
+    const std::size_t head = (std::min)(ordered, row.size());
+    std::vector<NL::Index> rest(row.begin() + head, row.end()), expected(plain.begin(i) + head, plain.end(i));
+    std::sort(rest.begin(), rest.end());
+    std::sort(expected.begin(), expected.end());
+    if(!std::equal(row.begin(), row.begin() + head, plain.begin(i)) || rest != expected)
       ++wrong;
   }
   return wrong;
@@ -49,8 +62,11 @@ static void check_cloud(const std::vector<Eigen::Vector3d>& pts, unsigned int k,
   NL_CHECK(NL::compute_compact_patches<CGAL::Sequential_tag>(pts, index, k, radius, always, seq));
   NL_CHECK(NL::compute_compact_patches<CGAL::Parallel_if_available_tag>(pts, index, k, radius, always, par));
   NL_CHECK(seq.size() == pts.size() && seq.stride == k && seq.visit_order == plain.visit_order);
-  NL_CHECK(rows_differing(seq, plain) == 0);
-  NL_CHECK(rows_differing(par, plain) == 0);
+  const std::size_t ordered = radius != 0. ? k : 1 + NL::sorted_patch_prefix;
+  NL_CHECK(rows_differing(seq, plain, ordered) == 0);
+  NL_CHECK(rows_differing(par, plain, ordered) == 0);
+  // The parallel rows are the sequential ones, in the same order.
+  NL_CHECK(seq.deltas == par.deltas && seq.sizes == par.sizes);
   // Exactly the far members take the overflow (the parallel run stores them in another order).
   const std::size_t far = far_members(seq, plain);
   NL_CHECK(seq.overflow.size() == far && par.overflow.size() == far);

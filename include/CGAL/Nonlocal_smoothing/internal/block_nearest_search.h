@@ -28,7 +28,7 @@ namespace internal {
 // half of the improved variant's time), for points taken in the blocks of `block_size`
 // consecutive points of a visit order (a Hilbert order keeps a block within a small region):
 //  - the block's middle point L gets a k-nearest query, of radius r_L; a range query, every point
-//    within R = r_L + 2 s of L (s: the block's spread around L, at most r_L / 2), is the block's
+//    within R = r_L + 2 s of L (s: the block's spread around L, at most r_L), is the block's
 //    superset;
 //  - a point i at distance d from L whose k-th nearest point among the superset is at distance r
 //    with r + d < R has every point within r of it within R of L, hence in the superset, so the
@@ -37,11 +37,15 @@ namespace internal {
 //    queried on its own;
 //  - a known radius r_j bounds every other point's: the k points within r_j of j are within
 //    r_j + |p_i - p_j| of i, so only the superset points within that distance of i are candidates
-//    (j: the leader, or the last point of the block served by the thread; the bound only saves
-//    work and does not change the result).
-// The points are listed in the order of the block's superset, ties at the k-th distance resolved
-// in that order: the result depends on the block only, not on which thread visits which part of
-// it, so sequential and parallel runs stay bitwise equal.
+//    (j: the leader, or the last point of the block served by the thread), and those are within
+//    |p_i - L| + that distance of the leader: the superset is stored in shells around the leader
+//    and only the inner shells are read. By the same argument r_i >= r_j - |p_i - p_j|: the
+//    candidates nearer than that are chosen without being ranked, and `nth_element` ranks only the
+//    others. These bounds only save work and do not change the result.
+// The points are listed in the order of the block's superset (by shell, in the order of the range
+// query within a shell), ties at the k-th distance resolved in that order: the result depends on
+// the block only, not on which thread visits which part of it, so sequential and parallel runs
+// stay bitwise equal.
 //
 // Each thread keeps the superset of its last block in thread-local storage, tagged with the object
 // that filled it (a fresh id per object), so that objects never share a stale superset.
@@ -78,12 +82,17 @@ public:
     }
     if(c.leader_radius >= 0.)
     {
+      // The k-th distance of i is within |p_i - p_j| of that of j (j: the leader, the last point).
       const double to_leader = std::sqrt(m_index.squared_distance(i, c.leader));
-      double bound = c.leader_radius + to_leader;
+      double bound = c.leader_radius + to_leader, lower = c.leader_radius - to_leader;
       if(c.last_radius >= 0.)
-        bound = (std::min)(bound, c.last_radius + std::sqrt(m_index.squared_distance(i, c.last)));
+      {
+        const double to_last = std::sqrt(m_index.squared_distance(i, c.last));
+        bound = (std::min)(bound, c.last_radius + to_last);
+        lower = (std::max)(lower, c.last_radius - to_last);
+      }
       double kth = 0.;
-      if(select(c, i, bound, to_leader, kth))
+      if(select(c, i, bound, lower, to_leader, kth))
       {
         c.last = i;
         c.last_radius = kth;
@@ -103,7 +112,11 @@ private:
     std::uint64_t owner = 0;
     std::size_t block = 0;
     Index leader = 0;
-    std::vector<Index> superset;
+    // The superset by shells around the leader, with its coordinates.
+    std::vector<Index> superset, sorted;
+    std::vector<double> x, y, z;
+    std::vector<unsigned char> shell_of;
+    std::vector<std::size_t> shell_end, shell_next;
     double radius = 0.;         // every point within it of the leader is in the superset
     double leader_radius = -1.; // the leader's k-th nearest distance (negative: no superset)
     Index last = 0;             // the last point served from the superset, and its radius
@@ -140,38 +153,94 @@ private:
     const double r = std::sqrt(r2);
     // A block that leaves the surface and comes back (the Hilbert curve's jumps) would make the
     // superset as large as the block's spread: its far points are queried on their own instead.
+    // Up to s = r_L the larger superset costs little (each point reads only its inner shells) and
+    // spares most of the queries on their own (on fandisk at 300k points, 26% of the points of
+    // 120-point patches with s at most r_L / 2, 4% with s at most r_L).
     // The slack keeps the block's farthest point (d = s) inside the strict test.
-    c.radius = (r + 2. * (std::min)(std::sqrt(spread2), 0.5 * r)) * (1. + 1e-6);
+    c.radius = (r + 2. * (std::min)(std::sqrt(spread2), r)) * (1. + 1e-6);
     if(!(c.radius > 0.))
       return;
     m_index.ball(c.leader, c.radius, c.superset);
+    // The superset in shells of equal area around the leader (counting sort on the squared
+    // distance, ball order within a shell): a point's candidates are the first shells.
+    const std::size_t size = c.superset.size();
+    const double radius2 = c.radius * c.radius;
+    c.shell_of.resize(size);
+    c.shell_end.assign(shells + 1, 0);
+    for(std::size_t j = 0; j < size; ++j)
+    {
+      const double d2 = m_index.squared_distance(c.superset[j], c.leader);
+      // Clamped before the conversion: the range query may report points on its border.
+      const std::size_t s = std::size_t((std::min)(d2 / radius2 * double(shells), double(shells - 1)));
+      c.shell_of[j] = (unsigned char)(s);
+      ++c.shell_end[s + 1];
+    }
+    for(std::size_t s = 0; s < shells; ++s)
+      c.shell_end[s + 1] += c.shell_end[s];
+    c.x.resize(size);
+    c.y.resize(size);
+    c.z.resize(size);
+    c.sorted.resize(size);
+    std::vector<std::size_t>& next = c.shell_next;
+    next.assign(c.shell_end.begin(), c.shell_end.end() - 1);
+    for(std::size_t j = 0; j < size; ++j)
+    {
+      const std::size_t at = next[c.shell_of[j]]++;
+      const Index q = c.superset[j];
+      c.sorted[at] = q;
+      const typename Neighbor_index::Point& p = m_index.point(q);
+      c.x[at] = p.x();
+      c.y[at] = p.y();
+      c.z[at] = p.z();
+    }
+    c.superset.swap(c.sorted);
     c.leader_radius = r;
   }
 
   // The nearest other points of i chosen in the block's superset among the points within `bound`
   // of i (`to_leader` from the block's leader), in c.selected, and in `kth` the distance of the
-  // farthest; false when the superset may miss some of i's nearest points.
-  bool select(Cache& c, Index i, double bound, double to_leader, double& kth) const
+  // farthest; false when the superset may miss some of i's nearest points. The k-th distance is at
+  // least `lower`: the points nearer than that are chosen without being ranked.
+  bool select(Cache& c, Index i, double bound, double lower, double to_leader, double& kth) const
   {
     const std::size_t wanted = m_k - 1;
     // The margins cover the rounding of the distances of the triangle inequalities.
     const double bound2 = bound * bound * (1. + 1e-9);
+    const double lower2 = lower > 0. ? lower * lower * (1. - 1e-9) : 0.;
+    // A superset point farther than to_leader + bound from the leader is farther than bound from i.
+    const double reach = to_leader + bound;
+    const double reach_shells = reach * reach * (1. + 1e-9) / (c.radius * c.radius) * double(shells);
+    const std::size_t end = c.shell_end[reach_shells >= double(shells) ? shells : std::size_t(reach_shells) + 1];
+    const typename Neighbor_index::Point& p = m_index.point(i);
+    const double px = p.x(), py = p.y(), pz = p.z();
     c.candidates.clear();
-    for(Index q : c.superset)
+    c.distances.clear();
+    std::size_t sure = 0;
+    for(std::size_t j = 0; j < end; ++j)
     {
-      if(q == i)
-        continue;
-      const double x = m_index.squared_distance(q, i);
-      if(x <= bound2)
-        c.candidates.emplace_back(x, q);
+      const double dx = c.x[j] - px, dy = c.y[j] - py, dz = c.z[j] - pz;
+      const double x = dx * dx + dy * dy + dz * dz;
+      if(x <= bound2 && c.superset[j] != i)
+      {
+        c.candidates.emplace_back(x, c.superset[j]);
+        if(x < lower2)
+          ++sure;
+        else
+          c.distances.push_back(x);
+      }
     }
     if(c.candidates.size() < wanted)
       return false;
-    c.distances.resize(c.candidates.size());
-    for(std::size_t j = 0; j < c.candidates.size(); ++j)
-      c.distances[j] = c.candidates[j].first;
-    std::nth_element(c.distances.begin(), c.distances.begin() + std::ptrdiff_t(wanted - 1), c.distances.end());
-    const double t = c.distances[wanted - 1];
+    if(sure >= wanted) // only the rounding of the bounds: rank every candidate
+    {
+      sure = 0;
+      c.distances.clear();
+      for(const auto& q : c.candidates)
+        c.distances.push_back(q.first);
+    }
+    const std::size_t nth = wanted - sure - 1;
+    std::nth_element(c.distances.begin(), c.distances.begin() + std::ptrdiff_t(nth), c.distances.end());
+    const double t = c.distances[nth];
     kth = std::sqrt(t);
     const bool whole_cloud = c.superset.size() == m_index.size();
     if(!whole_cloud && !(kth + to_leader < c.radius * (1. - 1e-9)))
@@ -191,6 +260,8 @@ private:
     CGAL_assertion(c.selected.size() == wanted);
     return true;
   }
+
+  static constexpr std::size_t shells = 32;
 
   const Neighbor_index& m_index;
   const std::vector<Index>& m_order;

@@ -4,6 +4,7 @@
 #ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_COMPACT_PATCHES_H
 #define CGAL_NONLOCAL_SMOOTHING_INTERNAL_COMPACT_PATCHES_H
 
+#include <CGAL/Nonlocal_smoothing/internal/block_nearest_search.h>
 #include <CGAL/Nonlocal_smoothing/internal/indices.h>
 #include <CGAL/Nonlocal_smoothing/internal/neighbor_index.h>
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
@@ -11,10 +12,12 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 /// \cond SKIP_IN_MANUAL
@@ -29,8 +32,7 @@ namespace internal {
 // Hilbert sort): neighbours in space are mostly neighbours on the curve, so the difference fits in
 // 16 bits for about 95% of the members at 1M points (98% at 100k). The others, where the patch
 // crosses the border of two distant stretches of the curve, take the escape value and are stored in
-// full in an overflow array. A row is decoded in order into a buffer, so the rows keep the order of
-// `Patches` (by increasing distance) and every stage reads exactly the indices it read before.
+// full in an overflow array. A row is decoded in order into a buffer, in the order it was stored.
 struct Compact_patches
 {
   static constexpr std::int16_t escape = (std::numeric_limits<std::int16_t>::min)();
@@ -60,9 +62,34 @@ struct Compact_patches
   }
 };
 
-// The patches of `compute_patches()` (sorted by distance when `radius` > 0, as
-// `sort_patches_by_distance()` sorts them), stored compactly. One unit of progress per point;
-// returns false if `advance` stopped it.
+// How many of a k-nearest patch's members come first, by increasing distance: the stages that
+// read a row's leading members (the sheet fits' core, the noise's core fits, the orientation
+// graph) read at most this many.
+constexpr unsigned int sorted_patch_prefix = 16;
+
+// Row `row` of `size` entries, the central point `centre` first: its `sorted_patch_prefix`
+// nearest points next, by increasing distance (ties by index), then the others in an order that
+// depends only on the row's.
+inline void sort_patch_prefix(const std::vector<Eigen::Vector3d>& points, Index centre, Index* row, Index size)
+{
+  static thread_local std::vector<std::pair<double, Index> > members;
+  if(size < 2)
+    return;
+  members.clear();
+  for(Index c = 1; c < size; ++c)
+    members.emplace_back((points[row[c]] - points[centre]).squaredNorm(), row[c]);
+  const std::size_t prefix = (std::min<std::size_t>)(sorted_patch_prefix, members.size());
+  std::nth_element(members.begin(), members.begin() + std::ptrdiff_t(prefix - 1), members.end());
+  std::sort(members.begin(), members.begin() + std::ptrdiff_t(prefix));
+  for(Index c = 1; c < size; ++c)
+    row[c] = members[c - 1].second;
+}
+
+// The patches of `compute_patches()`, stored compactly. One unit of progress per point; returns
+// false if `advance` stopped it.
+// The k-nearest patches come from `Block_nearest_search` over the visit order (a third less time
+// than a KD-tree query per point), their rows ordered by `sort_patch_prefix()`; the radius
+// patches' rows are sorted by `sort_row_by_distance()`.
 template <typename ConcurrencyTag, typename Advance>
 bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const Neighbor_index& index,
                              unsigned int k, double radius, Advance& advance, Compact_patches& patches)
@@ -78,13 +105,10 @@ bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const N
   patches.overflow_begin.assign(n, 0);
   patches.overflow.clear();
   std::mutex overflow_mutex;
-  return for_each_point<ConcurrencyTag>(n, patches.visit_order, advance, [&](Index i)
+  // Stores row i in its compact form.
+  auto store = [&](Index i, const Index* row, Index size)
   {
-    static thread_local std::vector<Index> row, escaped;
-    row.resize(k);
-    const Index size = index.query(i, k, radius, row.data());
-    if(radius != 0.)
-      sort_row_by_distance(points, i, row.data(), size);
+    static thread_local std::vector<Index> escaped;
     patches.sizes[i] = size;
     std::int16_t* d = patches.deltas.data() + std::size_t(i) * k;
     const std::int64_t base = patches.rank[i];
@@ -108,6 +132,29 @@ bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const N
       patches.overflow_begin[i] = Index(patches.overflow.size());
       patches.overflow.insert(patches.overflow.end(), escaped.begin(), escaped.end());
     }
+  };
+  if(radius == 0.)
+  {
+    const Block_nearest_search search(index, patches.visit_order, k);
+    return for_each_point<ConcurrencyTag>(n, advance, [&](Index rank)
+    {
+      static thread_local std::vector<Index> row;
+      const Index i = search.point_at(rank);
+      const std::vector<Index>& others = search.others(rank);
+      row.resize(1 + others.size());
+      row[0] = i;
+      std::copy(others.begin(), others.end(), row.begin() + 1);
+      sort_patch_prefix(points, i, row.data(), Index(row.size()));
+      store(i, row.data(), Index(row.size()));
+    });
+  }
+  return for_each_point<ConcurrencyTag>(n, patches.visit_order, advance, [&](Index i)
+  {
+    static thread_local std::vector<Index> row;
+    row.resize(k);
+    const Index size = index.query(i, k, radius, row.data());
+    sort_row_by_distance(points, i, row.data(), size);
+    store(i, row.data(), size);
   });
 }
 

@@ -81,8 +81,11 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Nei
   auto advance = [&progress]() { return progress.advance(); };
   Stopwatch watch;
 
-  // The sheet weights start from the patch's nearest points: rows by increasing distance (a radius
-  // query reports them in no particular order; the k-nearest rows already are).
+  // The orientation graph, the noise's core fits and the sheet weights read the rows' leading
+  // members, which are the patch's nearest points (`sorted_patch_prefix` of them).
+  const unsigned int graph_k = 10;
+  CGAL_assertion(graph_k <= sorted_patch_prefix && settings.noise_core <= sorted_patch_prefix &&
+                 settings.sheet.core <= sorted_patch_prefix);
   Compact_patches patches;
   if(!compute_compact_patches<ConcurrencyTag>(positions, index, k, radius, advance, patches))
     return false;
@@ -91,7 +94,7 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Nei
   std::vector<Oriented_frame> frames;
   if(!compute_pca_frames<ConcurrencyTag>(positions, patches, advance, frames))
     return false;
-  mst_orient_frames<ConcurrencyTag>(positions, patches, frames, 10, advance);
+  mst_orient_frames<ConcurrencyTag>(positions, patches, frames, graph_k, advance);
   if(progress.stopped())
     return false;
   // The noise, measured first on the core of each patch (its nearest points, which stay on the

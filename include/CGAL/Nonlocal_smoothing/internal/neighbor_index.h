@@ -26,8 +26,11 @@ namespace internal {
 // once and queried by every stage of an iteration. `points` must outlive it and stay unchanged.
 class Neighbor_index
 {
+public:
   typedef CGAL::Simple_cartesian<double> Kernel;
   typedef Kernel::Point_3 Point;
+
+private:
   typedef CGAL::Point_set_processing_3::internal::Neighbor_query<Kernel, std::vector<Point>&,
                                                                  CGAL::Identity_property_map<Point> > Query;
 
@@ -42,6 +45,8 @@ public:
   std::size_t size() const { return m_points.size(); }
 
   double squared_distance(Index a, Index b) const { return CGAL::squared_distance(m_points[a], m_points[b]); }
+
+  const Point& point(Index i) const { return m_points[i]; }
 
   // The indices sorted along a Hilbert curve: a visit order for the stages.
   std::vector<Index> spatial_order() const
