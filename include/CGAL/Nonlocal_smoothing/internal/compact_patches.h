@@ -88,8 +88,9 @@ inline void sort_patch_prefix(const std::vector<Eigen::Vector3d>& points, Index 
 // The patches of `compute_patches()`, stored compactly. One unit of progress per point; returns
 // false if `advance` stopped it.
 // The k-nearest patches come from `Block_nearest_search` over the visit order (a third less time
-// than a KD-tree query per point), their rows ordered by `sort_patch_prefix()`; the radius
-// patches' rows are sorted by `sort_row_by_distance()`.
+// than a KD-tree query per point at 300k points; about the same at 1M, where the noise makes the
+// cloud locally thick and a block's superset large), their rows ordered by `sort_patch_prefix()`;
+// the radius patches' rows are sorted by `sort_row_by_distance()`.
 template <typename ConcurrencyTag, typename Advance>
 bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const Neighbor_index& index,
                              unsigned int k, double radius, Advance& advance, Compact_patches& patches)
