@@ -66,19 +66,31 @@ public:
   // The point at `rank` in the visit order.
   Index point_at(std::size_t rank) const { return m_order[rank]; }
 
+  // The nearest points of a point and their squared distances to it, in the same order.
+  struct Neighbors
+  {
+    const std::vector<Index>& points;
+    const std::vector<double>& squared_distances;
+  };
+
   // The size() - 1 nearest points of the point at `rank` other than itself (fewer with duplicate
-  // points reported in its place), in thread-local storage valid until the thread's next call.
-  const std::vector<Index>& others(std::size_t rank) const
+  // points reported in its place) with their squared distances, in thread-local storage valid until
+  // the thread's next call. Every squared distance is `squared_distance()` of the two points'
+  // coordinates, whichever way the point was served, so two searches (of different k) over the same
+  // index give the same value for the same pair.
+  Neighbors others(std::size_t rank) const
   {
     const Index i = point_at(rank);
     Cache& c = cache();
+    const Neighbors result{c.selected, c.selected_distances};
     const std::size_t block = rank / m_block_size;
     if(c.owner != m_id || c.block != block)
       fill(c, block);
     if(m_k <= 1)
     {
       c.selected.clear();
-      return c.selected;
+      c.selected_distances.clear();
+      return result;
     }
     if(c.leader_radius >= 0.)
     {
@@ -96,14 +108,28 @@ public:
       {
         c.last = i;
         c.last_radius = kth;
-        return c.selected;
+        return result;
       }
     }
     // On its own.
     c.row.resize(m_k);
     const Index m = m_index.query(i, m_k, 0., c.row.data());
     c.selected.assign(c.row.begin() + 1, c.row.begin() + m);
-    return c.selected;
+    const typename Neighbor_index::Point& p = m_index.point(i);
+    c.selected_distances.clear();
+    for(Index q : c.selected)
+    {
+      const typename Neighbor_index::Point& o = m_index.point(q);
+      c.selected_distances.push_back(squared_distance(o.x(), o.y(), o.z(), p.x(), p.y(), p.z()));
+    }
+    return result;
+  }
+
+  // The squared distance of (x, y, z) to (px, py, pz), as every result of the search computes it.
+  static double squared_distance(double x, double y, double z, double px, double py, double pz)
+  {
+    const double dx = x - px, dy = y - py, dz = z - pz;
+    return dx * dx + dy * dy + dz * dz;
   }
 
 private:
@@ -124,6 +150,7 @@ private:
     std::vector<std::pair<double, Index> > candidates;
     std::vector<double> distances;
     std::vector<Index> row, selected;
+    std::vector<double> selected_distances;
   };
 
   static Cache& cache()
@@ -218,8 +245,7 @@ private:
     std::size_t sure = 0;
     for(std::size_t j = 0; j < end; ++j)
     {
-      const double dx = c.x[j] - px, dy = c.y[j] - py, dz = c.z[j] - pz;
-      const double x = dx * dx + dy * dy + dz * dz;
+      const double x = squared_distance(c.x[j], c.y[j], c.z[j], px, py, pz);
       if(x <= bound2 && c.superset[j] != i)
       {
         c.candidates.emplace_back(x, c.superset[j]);
@@ -250,10 +276,14 @@ private:
       below += x.first < t ? 1 : 0;
     std::size_t ties = wanted - below;
     c.selected.clear();
+    c.selected_distances.clear();
     for(const auto& x : c.candidates)
     {
       if(x.first < t || (x.first == t && ties > 0 && ties--))
+      {
         c.selected.push_back(x.second);
+        c.selected_distances.push_back(x.first);
+      }
       if(c.selected.size() == wanted)
         break;
     }

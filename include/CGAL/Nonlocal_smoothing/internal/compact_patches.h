@@ -44,8 +44,23 @@ struct Compact_patches
   std::vector<Index> sizes;          // one per point
   std::vector<Index> overflow_begin; // where the escaped members of row i start in `overflow`
   std::vector<Index> overflow;
+  // k-nearest patches only (empty for radius patches): the squared distance of the farthest
+  // member of each row, as `Block_nearest_search` computes it. A search over the same index finds
+  // the patch's members as the points no farther than that (ties at the border aside), so the
+  // update recognises the own patch in its window without the rows.
+  std::vector<double> reach;
 
   std::size_t size() const { return sizes.size(); }
+
+  // Frees the rows (what the update does not need: `visit_order` and `reach` stay).
+  void release_rows()
+  {
+    std::vector<Index>().swap(rank);
+    std::vector<std::int16_t>().swap(deltas);
+    std::vector<Index>().swap(sizes);
+    std::vector<Index>().swap(overflow_begin);
+    std::vector<Index>().swap(overflow);
+  }
 
   // Row i, decoded into `buffer` (resized as needed).
   Patch_row row(std::size_t i, std::vector<Index>& buffer) const
@@ -105,6 +120,7 @@ bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const N
   patches.sizes.assign(n, 0);
   patches.overflow_begin.assign(n, 0);
   patches.overflow.clear();
+  patches.reach.assign(radius == 0. ? n : 0, 0.);
   std::mutex overflow_mutex;
   // Stores row i in its compact form.
   auto store = [&](Index i, const Index* row, Index size)
@@ -141,10 +157,12 @@ bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const N
     {
       static thread_local std::vector<Index> row;
       const Index i = search.point_at(rank);
-      const std::vector<Index>& others = search.others(rank);
-      row.resize(1 + others.size());
+      const Block_nearest_search::Neighbors others = search.others(rank);
+      row.resize(1 + others.points.size());
       row[0] = i;
-      std::copy(others.begin(), others.end(), row.begin() + 1);
+      std::copy(others.points.begin(), others.points.end(), row.begin() + 1);
+      for(double d2 : others.squared_distances)
+        patches.reach[i] = (std::max)(patches.reach[i], d2);
       sort_patch_prefix(points, i, row.data(), Index(row.size()));
       store(i, row.data(), Index(row.size()));
     });

@@ -63,7 +63,8 @@ inline std::size_t improved_progress_units(const Improved_settings& settings)
 // iterations, seeing less noise, move less) and every scale follows it.
 // Memory: what is kept per point is the K-point patch (`Compact_patches`: 2 bytes per member for
 // most members), the frame, the fit and the descriptor; the peer window (5K points) is found point
-// by point in the update (`Nearest_windows`) and never stored.
+// by point in the update (`Nearest_windows`) and never stored, and k-nearest patches are freed
+// before the update.
 // Progress: `improved_progress_units()` per point, inside every stage; when the callback stops the
 // run the function returns false as soon as the current stage has stopped, and `updated` is
 // unspecified. `peer_count[i]` receives the Kish effective number of peers of i, rounded.
@@ -143,6 +144,8 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Nei
   }
   times.descriptors = watch.lap();
 
+  // The update is given the peers without the own patch, which the NEAREST ablation would need.
+  CGAL_precondition(settings.update.peers != Normal_height_peers::NEAREST);
   Normal_height_parameters param = settings.update;
   param.residual_spread = residual_spread(fits);
   param.sheet_tau = settings.sheet_peers ? sheet.tau_in_sigmas * sheet.sigma : 0.;
@@ -152,23 +155,35 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Nei
   param.global_mean_residual = sum / double(n);
 
   // The points are visited by rank in the patches' visit order, which the windows' blocks follow.
-  const Nearest_windows<Compact_patches> windows(index, patches, settings.window);
+  // The update sees the peers only (the window without the own patch); k-nearest patches are
+  // recognised by their reach, so their rows are freed first (half the memory of the iteration).
   updated.resize(n);
   peer_count.resize(n);
-  const bool done = for_each_point<ConcurrencyTag>(n, advance, [&](Index rank)
+  auto update = [&](const auto& windows)
   {
-    static thread_local std::vector<Index> window, scratch;
-    const Index i = windows.point_at(rank);
-    window.resize(windows.size());
-    const Index w = windows.query(rank, window.data());
-    // The window starts with the own patch, as far as it reaches.
-    const Index patch_size = (std::min)(patches.sizes[i], w);
-    const Normal_height_result r = normal_height_update(i, positions, window.data(), window.data() + w,
-                                                        window.data(), window.data() + patch_size, frames, fits,
-                                                        descriptors, param, scratch);
-    updated[i] = r.position;
-    peer_count[i] = std::size_t(std::lround(r.effective_peers));
-  });
+    return for_each_point<ConcurrencyTag>(n, advance, [&](Index rank)
+    {
+      static thread_local std::vector<Index> peers, scratch;
+      const Index i = windows.point_at(rank);
+      peers.resize(windows.size());
+      const Index w = windows.query(rank, peers.data());
+      const Normal_height_result r = normal_height_update(i, positions, peers.data(), peers.data() + w,
+                                                          peers.data(), peers.data(), frames, fits,
+                                                          descriptors, param, scratch);
+      updated[i] = r.position;
+      peer_count[i] = std::size_t(std::lround(r.effective_peers));
+    });
+  };
+  bool done = false;
+  if(radius == 0.)
+  {
+    patches.release_rows();
+    done = update(Nearest_windows<Patch_within_reach>(index, patches.visit_order, settings.window,
+                                                      Patch_within_reach(patches.reach)));
+  }
+  else
+    done = update(Nearest_windows<Patch_members<Compact_patches> >(index, patches.visit_order, settings.window,
+                                                                   Patch_members<Compact_patches>(patches)));
   times.update = watch.lap();
   return done;
 }

@@ -20,18 +20,46 @@ namespace CGAL {
 namespace Nonlocal_smoothing {
 namespace internal {
 
-// The update's peer window of every point: its k nearest points, found in blocks of the
-// patches' visit order (`Block_nearest_search`). A window lists the point's patch first, as the
-// patch row has it (the update leaves the own patch out as a prefix), then its other nearest
-// points in the order of the block's superset: the rows depend on the block only, so sequential
-// and parallel runs stay bitwise equal, and no sort is needed. `PatchRows` is `Patches` or
-// `Compact_patches`.
-template <typename PatchRows = Patches>
-class Nearest_windows
+// The own patch of a k-nearest patch, recognised by its reach (`Compact_patches::reach`): the
+// window points no farther than the patch's farthest member. Both come from `Block_nearest_search`
+// over the same index, which computes a pair's squared distance the same way in every search, so
+// these are the patch's members; where points tie at the patch's border and the patch took only
+// some of them, the others are left out too (equally near, they are no different peers).
+class Patch_within_reach
 {
-  // A set of a few point indices (a patch): open addressing in a table of at least four times as
-  // many slots, so that a window's lookups cost a hash each and the memory does not grow with the
-  // cloud.
+public:
+  explicit Patch_within_reach(const std::vector<double>& reach) : m_reach(reach) {}
+
+  void enter(Index) const {}
+  bool contains(Index i, Index, double squared_distance) const { return squared_distance <= m_reach[i]; }
+
+private:
+  const std::vector<double>& m_reach;
+};
+
+// The own patch by its members, for patches that are not the nearest points (radius patches):
+// the row of the point is decoded and put in a set of a few indices (open addressing in a table
+// of at least four times as many slots, so that a lookup costs a hash and the memory does not grow
+// with the cloud). `PatchRows` is `Patches` or `Compact_patches`; `enter()` and `contains()` use
+// thread-local storage, so a thread checks one point at a time.
+template <typename PatchRows>
+class Patch_members
+{
+public:
+  explicit Patch_members(const PatchRows& patches) : m_patches(patches) {}
+
+  void enter(Index i) const
+  {
+    static thread_local std::vector<Index> buffer;
+    const Patch_row own = m_patches.row(i, buffer);
+    Index_set& set = members();
+    set.clear(own.size());
+    for(Index q : own)
+      set.insert(q);
+  }
+  bool contains(Index, Index q, double) const { return members().contains(q); }
+
+private:
   class Index_set
   {
   public:
@@ -67,44 +95,53 @@ class Nearest_windows
     std::size_t m_mask = 15;
   };
 
+  static Index_set& members()
+  {
+    static thread_local Index_set set;
+    return set;
+  }
+
+  const PatchRows& m_patches;
+};
+
+// The update's peers of every point: the points of its window (its k nearest points, found in
+// blocks of the visit order by `Block_nearest_search`) outside its own patch (`OwnPatch`:
+// `Patch_within_reach` or `Patch_members`), in the order of the block's superset: the rows depend
+// on the block only, so sequential and parallel runs stay bitwise equal, and no sort is needed.
+// With `Patch_within_reach` the update needs no patch row, so the patches' rows can be freed
+// before it.
+template <typename OwnPatch>
+class Nearest_windows
+{
 public:
-  Nearest_windows(const Neighbor_index& index, const PatchRows& patches, unsigned int k)
-    : m_patches(patches), m_search(index, patches.visit_order, k)
+  Nearest_windows(const Neighbor_index& index, const std::vector<Index>& visit_order, unsigned int k,
+                  const OwnPatch& own)
+    : m_own(own), m_search(index, visit_order, k)
   {}
 
+  // The window's size: k, or the number of points if smaller (the point and its own patch
+  // included).
   unsigned int size() const { return m_search.size(); }
 
   // The point at `rank` in the visit order.
   Index point_at(std::size_t rank) const { return m_search.point_at(rank); }
 
-  // Writes the window of the point at `rank` in the visit order into `row` (room for size()
-  // entries); returns its size.
+  // Writes the peers of the point at `rank` in the visit order into `row` (room for size()
+  // entries); returns their number.
   Index query(std::size_t rank, Index* row) const
   {
     const Index i = point_at(rank);
-    const unsigned int k = size();
-    std::size_t w = 0;
-    static thread_local Index_set patch;
-    static thread_local std::vector<Index> buffer;
-    const Patch_row own = m_patches.row(i, buffer);
-    patch.clear(own.size());
-    for(const Index* it = own.begin(); it != own.end() && w < k; ++it)
-    {
-      row[w++] = *it;
-      patch.insert(*it);
-    }
-    for(Index q : m_search.others(rank))
-    {
-      if(w == k)
-        break;
-      if(!patch.contains(q))
-        row[w++] = q;
-    }
-    return Index(w);
+    m_own.enter(i);
+    const Block_nearest_search::Neighbors others = m_search.others(rank);
+    Index w = 0;
+    for(std::size_t c = 0; c < others.points.size(); ++c)
+      if(!m_own.contains(i, others.points[c], others.squared_distances[c]))
+        row[w++] = others.points[c];
+    return w;
   }
 
 private:
-  const PatchRows& m_patches;
+  const OwnPatch m_own;
   const Block_nearest_search m_search;
 };
 
