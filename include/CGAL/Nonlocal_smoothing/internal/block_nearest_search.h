@@ -6,6 +6,7 @@
 
 #include <CGAL/license/Point_set_processing_3.h>
 
+#include <CGAL/Nonlocal_smoothing/internal/bucket_select.h>
 #include <CGAL/Nonlocal_smoothing/internal/cache_owner.h>
 #include <CGAL/Nonlocal_smoothing/internal/indices.h>
 #include <CGAL/Nonlocal_smoothing/internal/neighbor_index.h>
@@ -40,8 +41,8 @@ namespace internal {
 //    (j: the leader, or the last point of the block served by the thread), and those are within
 //    |p_i - L| + that distance of the leader: the superset is stored in shells around the leader
 //    and only the inner shells are read. By the same argument r_i >= r_j - |p_i - p_j|: the
-//    candidates nearer than that are chosen without being ranked, and `nth_element` ranks only the
-//    others. These bounds only save work and do not change the result.
+//    candidates nearer than that are chosen without being ranked, and `bucket_select()` ranks only
+//    the others. These bounds only save work and do not change the result.
 // The points are listed in the order of the block's superset (by shell, in the order of the range
 // query within a shell), ties at the k-th distance resolved in that order: the result depends on
 // the block only, not on which thread visits which part of it, so sequential and parallel runs
@@ -147,8 +148,9 @@ private:
     double leader_radius = -1.; // the leader's k-th nearest distance (negative: no superset)
     Index last = 0;             // the last point served from the superset, and its radius
     double last_radius = -1.;
-    std::vector<std::pair<double, Index> > candidates;
-    std::vector<double> distances;
+    std::vector<Index> candidates;
+    std::vector<double> candidate_distances, distances, bucket;
+    std::vector<std::uint32_t> counts;
     std::vector<Index> row, selected;
     std::vector<double> selected_distances;
   };
@@ -240,52 +242,79 @@ private:
     const std::size_t end = c.shell_end[reach_shells >= double(shells) ? shells : std::size_t(reach_shells) + 1];
     const typename Neighbor_index::Point& p = m_index.point(i);
     const double px = p.x(), py = p.y(), pz = p.z();
-    c.candidates.clear();
-    c.distances.clear();
-    std::size_t sure = 0;
+    // Candidates (the points within bound of i) and the band (those not nearer than lower),
+    // written without branches: every point is written, and the count moves on if it qualifies.
+    c.candidate_distances.resize(end);
+    c.candidates.resize(end);
+    c.distances.resize(end);
+    const double* xs = c.x.data();
+    const double* ys = c.y.data();
+    const double* zs = c.z.data();
+    const Index* superset = c.superset.data();
+    double* candidate_distances = c.candidate_distances.data();
+    Index* candidates = c.candidates.data();
+    double* band = c.distances.data();
+    std::size_t count = 0, in_band = 0;
     for(std::size_t j = 0; j < end; ++j)
     {
-      const double x = squared_distance(c.x[j], c.y[j], c.z[j], px, py, pz);
-      if(x <= bound2 && c.superset[j] != i)
-      {
-        c.candidates.emplace_back(x, c.superset[j]);
-        if(x < lower2)
-          ++sure;
-        else
-          c.distances.push_back(x);
-      }
+      const double x = squared_distance(xs[j], ys[j], zs[j], px, py, pz);
+      const Index q = superset[j];
+      const std::size_t in = std::size_t(x <= bound2) & std::size_t(q != i);
+      candidate_distances[count] = x;
+      candidates[count] = q;
+      band[in_band] = x;
+      count += in;
+      in_band += in & std::size_t(x >= lower2);
     }
-    if(c.candidates.size() < wanted)
+    if(count < wanted)
       return false;
+    std::size_t sure = count - in_band;
+    double band_low = lower2;
     if(sure >= wanted) // only the rounding of the bounds: rank every candidate
     {
       sure = 0;
-      c.distances.clear();
-      for(const auto& q : c.candidates)
-        c.distances.push_back(q.first);
+      band_low = 0.;
+      std::copy(candidate_distances, candidate_distances + count, band);
+      in_band = count;
     }
-    const std::size_t nth = wanted - sure - 1;
-    std::nth_element(c.distances.begin(), c.distances.begin() + std::ptrdiff_t(nth), c.distances.end());
-    const double t = c.distances[nth];
+    const double t = bucket_select(band, in_band, wanted - sure - 1, band_low, bound2, c.counts, c.bucket);
     kth = std::sqrt(t);
     const bool whole_cloud = c.superset.size() == m_index.size();
     if(!whole_cloud && !(kth + to_leader < c.radius * (1. - 1e-9)))
       return false;
-    std::size_t below = 0;
-    for(const auto& x : c.candidates)
-      below += x.first < t ? 1 : 0;
-    std::size_t ties = wanted - below;
-    c.selected.clear();
-    c.selected_distances.clear();
-    for(const auto& x : c.candidates)
+    std::size_t below = 0, at = 0;
+    for(std::size_t j = 0; j < count; ++j)
     {
-      if(x.first < t || (x.first == t && ties > 0 && ties--))
+      below += std::size_t(candidate_distances[j] < t);
+      at += std::size_t(candidate_distances[j] == t);
+    }
+    c.selected.resize(wanted);
+    c.selected_distances.resize(wanted);
+    Index* selected = c.selected.data();
+    double* selected_distances = c.selected_distances.data();
+    std::size_t ties = wanted - below;
+    if(ties == at) // every candidate at distance t is chosen: all those not farther
+    {
+      std::size_t w = 0;
+      for(std::size_t j = 0; j < count && w < wanted; ++j)
       {
-        c.selected.push_back(x.second);
-        c.selected_distances.push_back(x.first);
+        selected[w] = candidates[j];
+        selected_distances[w] = candidate_distances[j];
+        w += std::size_t(candidate_distances[j] <= t);
       }
-      if(c.selected.size() == wanted)
-        break;
+    }
+    else // the first of the tied candidates, in the superset's order
+    {
+      std::size_t w = 0;
+      for(std::size_t j = 0; j < count && w < wanted; ++j)
+      {
+        const double x = candidate_distances[j];
+        if(x < t || (x == t && ties > 0 && ties--))
+        {
+          selected[w] = candidates[j];
+          selected_distances[w++] = x;
+        }
+      }
     }
     CGAL_assertion(c.selected.size() == wanted);
     return true;
