@@ -27,6 +27,7 @@ nonlocal_add_test(test_canonical_mean_update)
 nonlocal_add_test(test_oriented_frames)
 nonlocal_add_test(test_height_ring_descriptor)
 nonlocal_add_test(test_normal_noise_estimation)
+nonlocal_add_test(test_ring_count_histogram)
 nonlocal_add_test(test_normal_height_update)
 # The improved variant's scale from the data and its sheet-following fits.
 nonlocal_add_test(test_data_scale)

@@ -70,13 +70,15 @@ int main()
   // a ring mean and half of it for a harmonic
   {
     std::vector<NL::Height_ring_descriptor> d(3);
-    std::vector<NL::Ring_counts> c(3);
+    NL::Ring_count_histogram<NL::Height_ring_layout::rings> c(20);
     for(std::size_t i = 0; i < 3; ++i)
     {
       for(std::size_t k = 0; k < d[i].size(); ++k)
         d[i][k] = double(i + 1);
+      NL::Ring_counts counts;
       for(std::size_t r = 0; r < NL::Height_ring_layout::rings; ++r)
-        c[i][r] = r == 0 ? std::uint32_t(4 * (i + 1)) : 18u; // median count: 8 for ring 0, 18 otherwise
+        counts[r] = r == 0 ? std::uint32_t(4 * (i + 1)) : 18u; // median count: 8 for ring 0, 18 otherwise
+      c.add(counts);
     }
     NL::normalize_descriptors(d, c, 0.5);
     NL_CHECK_NEAR(d[1][0], 2. * std::sqrt(8.) / 0.5, 1e-12);  // ring 0's mean

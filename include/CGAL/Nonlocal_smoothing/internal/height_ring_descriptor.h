@@ -7,6 +7,7 @@
 #include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
 #include <CGAL/Nonlocal_smoothing/internal/point_loop.h>
+#include <CGAL/Nonlocal_smoothing/internal/ring_count_histogram.h>
 
 #include <CGAL/for_each.h>
 
@@ -335,36 +336,24 @@ std::vector<Height_fit> compute_height_fits(const std::vector<Eigen::Vector3d>& 
   return fits;
 }
 
-// The descriptor of every patch and its ring counts, one unit of progress per point; false if
-// `advance` stopped it.
+// The descriptor of every patch, and its ring counts added to `counts` (whose maximum count must
+// be at least the patches' stride); one unit of progress per point; false if `advance` stopped it.
 template <typename ConcurrencyTag, typename PatchRows, typename Advance>
 bool compute_height_ring_descriptors(const std::vector<Eigen::Vector3d>& points, const PatchRows& patches,
                                      const std::vector<Oriented_frame>& frames, double r0, Advance& advance,
                                      std::vector<Height_ring_descriptor>& descriptors,
-                                     std::vector<Ring_counts>& counts,
+                                     Ring_count_histogram<Height_ring_layout::rings>& counts,
                                      const Height_ring_layout& layout = Height_ring_layout())
 {
   descriptors.resize(points.size());
-  counts.resize(points.size());
   return for_each_point<ConcurrencyTag>(points.size(), patches.visit_order, advance, [&](Index i)
   {
     static thread_local std::vector<Index> buffer;
     const Patch_row row = patches.row(i, buffer);
-    descriptors[i] = height_ring_descriptor(points, row.begin(), row.end(), i, frames[i], r0, layout, counts[i]);
+    Ring_counts c;
+    descriptors[i] = height_ring_descriptor(points, row.begin(), row.end(), i, frames[i], r0, layout, c);
+    counts.add(c);
   });
-}
-
-template <typename ConcurrencyTag, typename PatchRows>
-std::vector<Height_ring_descriptor>
-compute_height_ring_descriptors(const std::vector<Eigen::Vector3d>& points, const PatchRows& patches,
-                                const std::vector<Oriented_frame>& frames, double r0,
-                                std::vector<Ring_counts>& counts,
-                                const Height_ring_layout& layout = Height_ring_layout())
-{
-  std::vector<Height_ring_descriptor> d;
-  No_progress always;
-  compute_height_ring_descriptors<ConcurrencyTag>(points, patches, frames, r0, always, d, counts, layout);
-  return d;
 }
 
 } // namespace internal

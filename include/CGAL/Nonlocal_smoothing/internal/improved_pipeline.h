@@ -68,8 +68,10 @@ inline std::size_t improved_progress_units(const Improved_settings& settings)
 // Progress: `improved_progress_units()` per point, inside every stage; when the callback stops the
 // run the function returns false as soon as the current stage has stopped, and `updated` is
 // unspecified. `peer_count[i]` receives the Kish effective number of peers of i, rounded.
+// `index` is the KD-tree of `positions`; it is freed after the patches and built again for the
+// update, and on return holds that second tree (or nothing, if the run was stopped before it).
 template <typename ConcurrencyTag>
-bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
+bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::unique_ptr<const Neighbor_index>& index,
                         const Improved_settings& settings,
                         Progress<ConcurrencyTag>& progress, std::vector<Eigen::Vector3d>& updated,
                         std::vector<std::size_t>& peer_count,
@@ -88,8 +90,11 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Nei
   CGAL_assertion(graph_k <= sorted_patch_prefix && settings.noise_core <= sorted_patch_prefix &&
                  settings.sheet.core <= sorted_patch_prefix);
   Compact_patches patches;
-  if(!compute_compact_patches<ConcurrencyTag>(positions, index, k, radius, advance, patches))
+  if(!compute_compact_patches<ConcurrencyTag>(positions, *index, k, radius, advance, patches))
     return false;
+  // The frames, fits and descriptors do not search: the KD-tree (about 64 bytes per point) is
+  // built again for the update rather than kept through the iteration's peak.
+  index.reset();
   times.neighbors = watch.lap();
 
   std::vector<Oriented_frame> frames;
@@ -136,10 +141,13 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Nei
   const double r0 = median_radius(fits);
   std::vector<Height_ring_descriptor> descriptors;
   {
-    std::vector<Ring_counts> counts;
+    Ring_count_histogram<Height_ring_layout::rings> counts(patches.stride);
     if(!compute_height_ring_descriptors<ConcurrencyTag>(positions, patches, frames, r0 > 0. ? r0 : 1., advance,
                                                         descriptors, counts))
       return false;
+    // The update recognises k-nearest patches by their reach: their rows are no longer needed.
+    if(radius == 0.)
+      patches.release_rows();
     normalize_descriptors(descriptors, counts, sigma);
   }
   times.descriptors = watch.lap();
@@ -174,15 +182,17 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, const Nei
       peer_count[i] = std::size_t(std::lround(r.effective_peers));
     });
   };
+  // The KD-tree again, for the windows.
+  index.reset(new Neighbor_index(positions));
+  times.neighbors += watch.lap();
   bool done = false;
   if(radius == 0.)
   {
-    patches.release_rows();
-    done = update(Nearest_windows<Patch_within_reach>(index, patches.visit_order, settings.window,
+    done = update(Nearest_windows<Patch_within_reach>(*index, patches.visit_order, settings.window,
                                                       Patch_within_reach(patches.reach)));
   }
   else
-    done = update(Nearest_windows<Patch_members<Compact_patches> >(index, patches.visit_order, settings.window,
+    done = update(Nearest_windows<Patch_members<Compact_patches> >(*index, patches.visit_order, settings.window,
                                                                    Patch_members<Compact_patches>(patches)));
   times.update = watch.lap();
   return done;
@@ -208,7 +218,7 @@ bool improved_pipeline(std::vector<Eigen::Vector3d>& positions, const Improved_s
     if(index == nullptr)
       index.reset(new Neighbor_index(positions));
     const double build = watch.lap();
-    if(!improved_iteration<ConcurrencyTag>(positions, *index, settings, progress, updated, peer_count, is.times))
+    if(!improved_iteration<ConcurrencyTag>(positions, index, settings, progress, updated, peer_count, is.times))
       return false;
     index.reset();
     is.times.neighbors += build;

@@ -65,18 +65,15 @@ inline double residual_spread(const std::vector<Height_fit>& fits)
 // the standard deviation a ring mean of pure noise would have. Two patches of the same shape are
 // then at squared distance about 2 x dimension, whatever the noise level and the density.
 inline void normalize_descriptors(std::vector<Height_ring_descriptor>& descriptors,
-                                  const std::vector<Ring_counts>& counts, double sigma)
+                                  const Ring_count_histogram<Height_ring_layout::rings>& counts, double sigma)
 {
   constexpr std::size_t R = Height_ring_layout::rings, H = Height_ring_layout::harmonics;
   if(!(sigma > 0.))
     return;
-  std::vector<double> c(counts.size());
   for(std::size_t r = 0; r < R; ++r)
   {
-    for(std::size_t i = 0; i < counts.size(); ++i)
-      c[i] = double(counts[i][r]);
     // Halving every count halves their median exactly: the harmonics' median is half the ring's.
-    const double ring_median = median_of(c);
+    const double ring_median = counts.median(r);
     for(std::size_t q = 0; q <= H; ++q)
     {
       const double m = q == 0 ? ring_median : 0.5 * ring_median;
