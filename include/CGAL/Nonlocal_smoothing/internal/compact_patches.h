@@ -82,30 +82,35 @@ struct Compact_patches
 // graph) read at most this many.
 constexpr unsigned int sorted_patch_prefix = 16;
 
-// Row `row` of `size` entries, the central point `centre` first: its `sorted_patch_prefix`
-// nearest points next, by increasing distance (ties by index), then the others in an order that
-// depends only on the row's.
-inline void sort_patch_prefix(const std::vector<Eigen::Vector3d>& points, Index centre, Index* row, Index size)
+// A patch row: the central point, then its `sorted_patch_prefix` nearest points by increasing
+// squared distance (ties by index), then the others in an order that depends only on the
+// neighbours' order. `neighbors` and `squared_distances` are the other members and their squared
+// distances to the centre, as the search reports them.
+inline void patch_row_with_sorted_prefix(Index centre, const std::vector<Index>& neighbors,
+                                         const std::vector<double>& squared_distances, std::vector<Index>& row)
 {
   static thread_local std::vector<std::pair<double, Index> > members;
-  if(size < 2)
-    return;
   members.clear();
-  for(Index c = 1; c < size; ++c)
-    members.emplace_back((points[row[c]] - points[centre]).squaredNorm(), row[c]);
+  for(std::size_t c = 0; c < neighbors.size(); ++c)
+    members.emplace_back(squared_distances[c], neighbors[c]);
   const std::size_t prefix = (std::min<std::size_t>)(sorted_patch_prefix, members.size());
-  std::nth_element(members.begin(), members.begin() + std::ptrdiff_t(prefix - 1), members.end());
-  std::sort(members.begin(), members.begin() + std::ptrdiff_t(prefix));
-  for(Index c = 1; c < size; ++c)
-    row[c] = members[c - 1].second;
+  if(prefix > 0)
+  {
+    std::nth_element(members.begin(), members.begin() + std::ptrdiff_t(prefix - 1), members.end());
+    std::sort(members.begin(), members.begin() + std::ptrdiff_t(prefix));
+  }
+  row.resize(1 + members.size());
+  row[0] = centre;
+  for(std::size_t c = 0; c < members.size(); ++c)
+    row[c + 1] = members[c].second;
 }
 
 // The patches of `compute_patches()`, stored compactly. One unit of progress per point; returns
 // false if `advance` stopped it.
-// The k-nearest patches come from `Block_nearest_search` over the visit order (a third less time
-// than a KD-tree query per point at 300k points; about the same at 1M, where the noise makes the
-// cloud locally thick and a block's superset large), their rows ordered by `sort_patch_prefix()`;
-// the radius patches' rows are sorted by `sort_row_by_distance()`.
+// The k-nearest patches come from `Block_nearest_search` over the visit order (on fandisk at 1%
+// noise, 6.0-6.2 s per iteration at 1M points against 8.8-8.9 s for a KD-tree query per point),
+// their rows ordered by `patch_row_with_sorted_prefix()` from the search's distances; the radius
+// patches' rows are sorted by `sort_row_by_distance()`.
 template <typename ConcurrencyTag, typename Advance>
 bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const Neighbor_index& index,
                              unsigned int k, double radius, Advance& advance, Compact_patches& patches)
@@ -158,12 +163,9 @@ bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const N
       static thread_local std::vector<Index> row;
       const Index i = search.point_at(rank);
       const Block_nearest_search::Neighbors others = search.others(rank);
-      row.resize(1 + others.points.size());
-      row[0] = i;
-      std::copy(others.points.begin(), others.points.end(), row.begin() + 1);
+      patch_row_with_sorted_prefix(i, others.points, others.squared_distances, row);
       for(double d2 : others.squared_distances)
         patches.reach[i] = (std::max)(patches.reach[i], d2);
-      sort_patch_prefix(points, i, row.data(), Index(row.size()));
       store(i, row.data(), Index(row.size()));
     });
   }
