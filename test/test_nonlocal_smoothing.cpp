@@ -438,6 +438,15 @@ static void variants_and_their_parameters()
   std::vector<Point> d = pts;
   CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(d, NLP::peer_window_size(100u));
   NL_CHECK(max_distance(d, a) > 0. && sphere_error(d) < 0.75 * before);
+  // Radius patches, whose members the update looks up (they are not the nearest points): they
+  // smooth too, and the tags agree to the bit.
+  std::vector<Point> e = pts, e_parallel = pts;
+  const auto radius = NLP::combine(NLP::variant(NL::Variant::IMPROVED), CGAL::parameters::neighbor_radius(0.2));
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(e, radius);
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(e_parallel, radius);
+  std::cout << "  neighbor_radius 0.2: sphere error " << before << " -> " << sphere_error(e) << std::endl;
+  NL_CHECK(max_distance(e, a) > 0. && sphere_error(e) < 0.9 * before);
+  NL_CHECK(max_distance(e, e_parallel) == 0.);
 
   // Each parameter of the other variant is rejected with a message naming it; the points stay.
   auto rejected = [&](auto np, const std::string& name)
