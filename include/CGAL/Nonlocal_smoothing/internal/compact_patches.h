@@ -85,14 +85,19 @@ constexpr unsigned int sorted_patch_prefix = 16;
 // A patch row: the central point, then its `sorted_patch_prefix` nearest points by increasing
 // squared distance (ties by index), then the others in an order that depends only on the
 // neighbours' order. `neighbors` and `squared_distances` are the other members and their squared
-// distances to the centre, as the search reports them.
-inline void patch_row_with_sorted_prefix(Index centre, const std::vector<Index>& neighbors,
-                                         const std::vector<double>& squared_distances, std::vector<Index>& row)
+// distances to the centre, as the search reports them. Returns the largest of those (the row's
+// reach, 0 for a row of the centre alone).
+inline double patch_row_with_sorted_prefix(Index centre, const std::vector<Index>& neighbors,
+                                           const std::vector<double>& squared_distances, std::vector<Index>& row)
 {
   static thread_local std::vector<std::pair<double, Index> > members;
   members.clear();
+  double reach = 0.;
   for(std::size_t c = 0; c < neighbors.size(); ++c)
+  {
     members.emplace_back(squared_distances[c], neighbors[c]);
+    reach = (std::max)(reach, squared_distances[c]);
+  }
   const std::size_t prefix = (std::min<std::size_t>)(sorted_patch_prefix, members.size());
   if(prefix > 0)
   {
@@ -103,6 +108,7 @@ inline void patch_row_with_sorted_prefix(Index centre, const std::vector<Index>&
   row[0] = centre;
   for(std::size_t c = 0; c < members.size(); ++c)
     row[c + 1] = members[c].second;
+  return reach;
 }
 
 // The patches of `compute_patches()`, stored compactly. One unit of progress per point; returns
@@ -163,9 +169,7 @@ bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const N
       static thread_local std::vector<Index> row;
       const Index i = search.point_at(rank);
       const Block_nearest_search::Neighbors others = search.others(rank);
-      patch_row_with_sorted_prefix(i, others.points, others.squared_distances, row);
-      for(double d2 : others.squared_distances)
-        patches.reach[i] = (std::max)(patches.reach[i], d2);
+      patches.reach[i] = patch_row_with_sorted_prefix(i, others.points, others.squared_distances, row);
       store(i, row.data(), Index(row.size()));
     });
   }

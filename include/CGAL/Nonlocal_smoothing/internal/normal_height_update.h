@@ -68,7 +68,9 @@ inline double squared_distance(const Height_ring_descriptor& a, const Height_rin
 // Peers exclude i's own patch: their points' noise is in a_i already and would be added back.
 // The update is invariant under a flip of n_i (a, c and r change sign together); the orientation
 // only matters to the descriptors, hence to the weights.
-// `window` and `patch` are rows of the search-window and patch neighbourhoods of i.
+// `window` and `patch` are rows of the search-window and patch neighbourhoods of i. The improved
+// pipeline passes the peers themselves as the window (`Nearest_windows` has left the own patch out)
+// and an empty patch.
 inline Normal_height_result
 normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
                      const Index* window_begin, const Index* window_end,
@@ -95,9 +97,9 @@ normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
   }
   else
   {
-    // The own patch is left out. The window is usually a nearest-first query of which the patch
-    // is the prefix (same query, fewer points): then it is skipped as a whole; otherwise each
-    // window point is looked up in the sorted patch.
+    // The own patch is left out: skipped as a whole where it is the window's prefix (an empty
+    // patch, as the pipeline passes, is one), otherwise each window point is looked up in the
+    // sorted patch.
     const std::size_t patch_size = std::size_t(patch_end - patch_begin);
     const bool prefix = std::size_t(window_end - window_begin) >= patch_size &&
                         std::equal(patch_begin, patch_end, window_begin);
