@@ -28,16 +28,19 @@ nonlocal_add_test(test_oriented_frames)
 nonlocal_add_test(test_height_ring_descriptor)
 nonlocal_add_test(test_normal_noise_estimation)
 nonlocal_add_test(test_ring_count_histogram)
+nonlocal_add_test(test_streaming_median)
 nonlocal_add_test(test_normal_height_update)
 # The improved variant's scale from the data and its sheet-following fits.
 nonlocal_add_test(test_data_scale)
 nonlocal_add_test(test_sheet_frames)
-# Shared by both pipelines: repeated positions, progress; the improved variant's storage order.
+# Shared by both pipelines: repeated positions, progress; the improved variant's storage order and
+# the memory it frees.
 nonlocal_add_test(test_normalized_frame)
 nonlocal_add_test(test_distinct_positions)
 nonlocal_add_test(test_hilbert_order)
 nonlocal_add_test(test_progress)
 nonlocal_add_test(test_point_loop)
+nonlocal_add_test(test_freed_memory)
 # The public function.
 nonlocal_add_test(test_named_parameters)
 nonlocal_add_test(test_variant_parameters)

@@ -1,14 +1,15 @@
 // The improved variant's compact patches (`Compact_patches`): every row decodes to the row of
 // `Patches` (the same indices; the same order for radius patches, and for k-nearest patches the
 // same `sorted_patch_prefix` leading members, the nearest), for k-nearest and radius patches, on a
-// cloud large enough
-// that some members lie more than 32767 ranks from their centre on the Hilbert curve (stored in
-// the overflow) and on small clouds where none do; sequential and parallel encodings agree.
+// cloud large enough that some members lie more than 32767 ranks from their centre on the Hilbert
+// curve (stored in the overflow) and on small clouds where none do; sequential and parallel
+// encodings agree. The loop of the last stage that reads the rows frees them block by block.
 #include <CGAL/Nonlocal_smoothing/internal/compact_patches.h>
 #include "random_clouds.h"
 #include "test_support.h"
 
 #include <algorithm>
+#include <atomic>
 #include <random>
 
 namespace NL = CGAL::Nonlocal_smoothing::internal;
@@ -66,15 +67,91 @@ static void check_cloud(const std::vector<Eigen::Vector3d>& pts, unsigned int k,
   NL_CHECK(rows_differing(seq, plain, ordered) == 0);
   NL_CHECK(rows_differing(par, plain, ordered) == 0);
   // The parallel rows are the sequential ones, in the same order.
-  NL_CHECK(seq.deltas == par.deltas && seq.sizes == par.sizes);
+  NL_CHECK(seq.sizes == par.sizes && seq.uniform_size == par.uniform_size);
+  // k-nearest rows all have min(K, N) members and store no sizes.
+  if(radius != 0.)
+    NL_CHECK(seq.sizes.size() == pts.size());
+  else
+    NL_CHECK(seq.sizes.empty() && seq.uniform_size == (std::min<std::size_t>)(k, pts.size()));
+  std::size_t escaped = 0, same = 0;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+  {
+    const std::int16_t* s = seq.encoded_row(i);
+    same += std::equal(s, s + seq.row_size(i), par.encoded_row(i)) ? 1 : 0;
+    escaped += std::size_t(std::count(s, s + seq.row_size(i), NL::Compact_patches::escape));
+  }
+  NL_CHECK(same == pts.size());
+  // A row's leading members are the first ones of the decoded row.
+  std::size_t leading_right = 0;
+  std::vector<NL::Index> full_buffer, leading_buffer;
+  for(std::size_t i = 0; i < pts.size(); ++i)
+  {
+    const NL::Patch_row full = seq.row(i, full_buffer);
+    bool right = true;
+    for(std::size_t m : {std::size_t(0), std::size_t(1), std::size_t(5), std::size_t(k) + 3})
+    {
+      const NL::Patch_row head = seq.leading(i, m, leading_buffer);
+      right = right && head.size() == (std::min)(m, full.size()) && std::equal(head.begin(), head.end(), full.begin());
+    }
+    leading_right += right ? 1 : 0;
+  }
+  NL_CHECK(leading_right == pts.size());
   // Exactly the far members take the overflow (the parallel run stores them in another order).
   const std::size_t far = far_members(seq, plain);
   NL_CHECK(seq.overflow.size() == far && par.overflow.size() == far);
   NL_CHECK(expect_far ? far > 0 : far == 0);
-  std::size_t escaped = 0;
-  for(std::int16_t d : seq.deltas)
-    escaped += d == NL::Compact_patches::escape ? 1 : 0;
   NL_CHECK(escaped == far);
+}
+
+// `for_each_point_releasing_rows()` visits every point once, block by block of the visit order,
+// and frees each block of rows after its points (the rows a visit reads are still there); a stop
+// ends it after the stopping block's points, with the later blocks kept.
+template <typename ConcurrencyTag>
+static void check_releasing_loop(const std::vector<Eigen::Vector3d>& pts, unsigned int k)
+{
+  const NL::Neighbor_index index(pts);
+  NL::No_progress always;
+  NL::Compact_patches reference, patches;
+  NL_CHECK(NL::compute_compact_patches<CGAL::Sequential_tag>(pts, index, k, 0., always, reference));
+  NL_CHECK(NL::compute_compact_patches<CGAL::Sequential_tag>(pts, index, k, 0., always, patches));
+  const std::size_t n = pts.size(), rows = NL::Compact_patches::block_rows, blocks = (n + rows - 1) / rows;
+  NL_CHECK(patches.delta_blocks.size() == blocks);
+  std::vector<std::atomic<int> > visits(n);
+  std::atomic<std::size_t> rows_intact(0), block_freed_early(0);
+  auto visit = [&](NL::Index i)
+  {
+    ++visits[i];
+    const std::size_t b = patches.rank[i] / NL::Compact_patches::block_rows;
+    // Every earlier block is freed, this one and the later ones not.
+    for(std::size_t c = 0; c < blocks; ++c)
+      if((c < b) != (patches.delta_blocks[c] == nullptr))
+        ++block_freed_early;
+    std::vector<NL::Index> a, r;
+    const NL::Patch_row row = patches.row(i, a), expected = reference.row(i, r);
+    if(std::equal(row.begin(), row.end(), expected.begin(), expected.end()))
+      ++rows_intact;
+  };
+  NL_CHECK(NL::for_each_point_releasing_rows<ConcurrencyTag>(patches, always, visit));
+  NL_CHECK(std::all_of(visits.begin(), visits.end(), [](const std::atomic<int>& v) { return v == 1; }));
+  NL_CHECK(rows_intact == n && block_freed_early == 0);
+  // Everything but the visit order and the reach is freed.
+  NL_CHECK(patches.delta_blocks.empty() && patches.rank.empty() && patches.sizes.empty() && patches.overflow.empty());
+  NL_CHECK(patches.visit_order == reference.visit_order && patches.reach == reference.reach);
+
+  // A stop in the second block: no later block is visited, the blocks from the second on are kept.
+  if(blocks >= 3)
+  {
+    NL::Compact_patches stopped;
+    NL_CHECK(NL::compute_compact_patches<CGAL::Sequential_tag>(pts, index, k, 0., always, stopped));
+    std::atomic<std::size_t> calls(0), visited(0);
+    auto stop_in_second = [&]() { return ++calls <= NL::Compact_patches::block_rows + 10; };
+    auto count = [&](NL::Index) { ++visited; };
+    NL_CHECK(!NL::for_each_point_releasing_rows<ConcurrencyTag>(stopped, stop_in_second, count));
+    NL_CHECK(visited == NL::Compact_patches::block_rows + 10);
+    NL_CHECK(stopped.delta_blocks[0] == nullptr);
+    for(std::size_t c = 1; c < blocks; ++c)
+      NL_CHECK(stopped.delta_blocks[c] != nullptr);
+  }
 }
 
 int main()
@@ -89,6 +166,10 @@ int main()
   check_cloud(small, 40, 0.15, false);
   // Fewer points than K: rows as short as the cloud.
   check_cloud(random_cube_points(5, 7), 8, 0., false);
+
+  check_releasing_loop<CGAL::Sequential_tag>(small, 16);
+  check_releasing_loop<CGAL::Parallel_if_available_tag>(big, 24);
+  check_releasing_loop<CGAL::Sequential_tag>(random_cube_points(5, 7), 8);
 
   // A stop from the progress callback is reported.
   const NL::Neighbor_index index(small);

@@ -1,8 +1,10 @@
 // Height fit and ring descriptor on hand-computable patches: an exact quadric is fitted exactly,
 // a hand-built ring gives known ring means and harmonics, the descriptor does not depend on the
-// tangent axes' rotation about the normal and changes sign with the shape (convex vs concave).
+// tangent axes' rotation about the normal and changes sign with the shape (convex vs concave); the
+// loop that frees the patch rows as it goes gives the plain loop's descriptors.
 #include <CGAL/Nonlocal_smoothing/internal/height_ring_descriptor.h>
 
+#include "random_clouds.h"
 #include "test_support.h"
 
 #include <cmath>
@@ -51,7 +53,7 @@ int main()
     const NL::Oriented_frame f = z_frame(p, 0.4);
     const NL::Height_fit fit = NL::fit_height(p, row.data(), row.data() + row.size(), 0, f, 1.);
     NL_CHECK_NEAR(fit.centre_height, -f.mean.z(), 1e-14);
-    NL_CHECK_NEAR(fit.fitted_height, fit.centre_height, 1e-10);
+    NL_CHECK_NEAR(fit.fitted_height(), fit.centre_height, 1e-10);
     NL_CHECK_NEAR(fit.rms_residual, 0., 1e-9);
     NL_CHECK_NEAR(fit.radius, 1., 1e-12);
     // One point raised by 0.1: the residual sum of squares is the data's, checked against a
@@ -68,7 +70,7 @@ int main()
       b[k] = (q[k] - f.mean).dot(f.normal);
     }
     const Eigen::VectorXd x = A.colPivHouseholderQr().solve(b);
-    NL_CHECK_NEAR(g.fitted_height, x[0], 1e-9);
+    NL_CHECK_NEAR(g.fitted_height(), x[0], 1e-9);
     NL_CHECK_NEAR(g.rms_residual, std::sqrt((A * x - b).squaredNorm() / double(q.size() - 6)), 1e-9);
   }
 
@@ -116,6 +118,36 @@ int main()
       differ += std::abs(d3[k] - d1[k]);
     }
     NL_CHECK(differ > 0.1); // convex and concave patches are far apart, unlike singular values
+  }
+  // The loop that frees the rows block by block as it goes gives the descriptors and ring counts of
+  // the plain loop, bit for bit, on a cloud of several blocks.
+  {
+    const std::vector<Eigen::Vector3d> p = random_cube_points(3 * NL::Compact_patches::block_rows + 100, 11);
+    const NL::Neighbor_index index(p);
+    NL::No_progress always;
+    NL::Compact_patches patches;
+    NL_CHECK(NL::compute_compact_patches<CGAL::Sequential_tag>(p, index, 24, 0., always, patches));
+    std::vector<NL::Oriented_frame> frames(p.size());
+    for(std::size_t i = 0; i < p.size(); ++i)
+    {
+      frames[i].mean = p[i];
+      frames[i].tangent1 = Eigen::Vector3d(std::cos(0.1 * double(i % 7)), std::sin(0.1 * double(i % 7)), 0.);
+    }
+    std::vector<NL::Height_ring_descriptor> plain, released;
+    NL::Ring_count_histogram<NL::Height_ring_layout::rings> plain_counts(24), released_counts(24);
+    NL_CHECK(NL::compute_height_ring_descriptors<CGAL::Sequential_tag>(p, patches, frames, 0.05, always, plain,
+                                                                       plain_counts));
+    NL_CHECK(NL::compute_height_ring_descriptors_releasing_rows<CGAL::Parallel_if_available_tag>(
+      p, patches, frames, 0.05, always, released, released_counts));
+    NL_CHECK(plain == released);
+    NL_CHECK(patches.delta_blocks.empty() && patches.sizes.empty());
+    double occupied = 0.;
+    for(std::size_t r = 0; r < NL::Height_ring_layout::rings; ++r)
+    {
+      NL_CHECK(plain_counts.median(r) == released_counts.median(r));
+      occupied += plain_counts.median(r);
+    }
+    NL_CHECK(occupied > 0.);
   }
   return nonlocal_test_result();
 }

@@ -23,7 +23,7 @@ int main()
   for(std::size_t i = 0; i < 5; ++i)
   {
     fits[i].centre_height = c[i];
-    fits[i].fitted_height = a[i];
+    fits[i].coefficients[0] = a[i];
     desc[i].fill(0.);
     desc[i][0] = double(i);
   }
@@ -64,9 +64,9 @@ int main()
   }
 
   // Sheet weights on the peers: peer j lies at height 0.3 j over point 0's plane; point 0's fitted
-  // quadric is the constant 0.6 (coefficients in the frame's tangent coordinates), so peer j's
-  // height over the fitted sheet is 0.3 j - 0.6 and its weight gets exp(-(0.3 j - 0.6)^2 / (2 tau^2)).
-  // Peer 2 lies on the sheet (factor 1), peers 3 and 4 off it.
+  // quadric is the constant 0.6 (coefficients in the frame's tangent coordinates; its fitted height
+  // a_0 is then 0.6), so peer j's height over the fitted sheet is 0.3 j - 0.6 and its weight gets
+  // exp(-(0.3 j - 0.6)^2 / (2 tau^2)). Peer 2 lies on the sheet (factor 1), peers 3 and 4 off it.
   {
     std::vector<NL::Height_fit> h = fits;
     h[0].coefficients[0] = 0.6;
@@ -80,17 +80,18 @@ int main()
       tw += w; tw2 += w * w; twr += w * (c[j] - a[j]);
     }
     const double tm = twr / tw, tvar = 0.01 * tw2 / (tw * tw);
-    const double ttarget = a[0] + tm * tm * tm / (tm * tm + 2. * tvar);
+    const double ttarget = 0.6 + tm * tm * tm / (tm * tm + 2. * tvar);
     const NL::Normal_height_result s = NL::normal_height_update(0, p, window.data(), window.data() + 5,
                                                                 patch.data(), patch.data() + 2, frames, h, desc, q, scratch);
     NL_CHECK((s.position - (p[0] + (ttarget - c[0]) * frames[0].normal)).norm() < 1e-14);
     NL_CHECK_NEAR(s.effective_peers, tw * tw / tw2, 1e-12);
     NL_CHECK(s.effective_peers < r.effective_peers); // the peers off the sheet count less
-    // sheet_tau = 0 is the plain update, to the bit.
+    // sheet_tau = 0 is the plain update: the same correction as r's, from a_0 = 0.6.
     q.sheet_tau = 0.;
     const NL::Normal_height_result u = NL::normal_height_update(0, p, window.data(), window.data() + 5,
                                                                 patch.data(), patch.data() + 2, frames, h, desc, q, scratch);
-    NL_CHECK(u.position == r.position);
+    NL_CHECK((u.position - (r.position + (0.6 - a[0]) * frames[0].normal)).norm() < 1e-15);
+    NL_CHECK(u.effective_peers == r.effective_peers);
   }
 
   // Flipping every frame flips every height: the new position is the same.
@@ -101,7 +102,7 @@ int main()
     {
       NL::flip(g[i]);
       h[i].centre_height = -h[i].centre_height;
-      h[i].fitted_height = -h[i].fitted_height;
+      h[i].coefficients[0] = -h[i].coefficients[0];
     }
     const NL::Normal_height_result s = NL::normal_height_update(0, p, window.data(), window.data() + 5,
                                                                 patch.data(), patch.data() + 2, g, h, desc, par, scratch);
@@ -111,7 +112,7 @@ int main()
   // Zero residuals everywhere (an exact quadric): the point moves to its fit, here onto itself.
   {
     std::vector<NL::Height_fit> h(5);
-    for(NL::Height_fit& f : h) { f.centre_height = 0.3; f.fitted_height = 0.3; }
+    for(NL::Height_fit& f : h) { f.centre_height = 0.3; f.coefficients[0] = 0.3; }
     const NL::Normal_height_result s = NL::normal_height_update(0, p, window.data(), window.data() + 5,
                                                                 patch.data(), patch.data() + 2, frames, h, desc, par, scratch);
     NL_CHECK((s.position - p[0]).norm() < 1e-15);

@@ -58,9 +58,9 @@ int main()
   // residual spread: 1.4826 x median |c - a|
   {
     std::vector<NL::Height_fit> fits(3);
-    fits[0].centre_height = 1.; fits[0].fitted_height = 0.;   // 1
-    fits[1].centre_height = -2.; fits[1].fitted_height = 0.;  // 2
-    fits[2].centre_height = 0.5; fits[2].fitted_height = 0.;  // 0.5
+    fits[0].centre_height = 1.; fits[0].coefficients[0] = 0.;   // 1
+    fits[1].centre_height = -2.; fits[1].coefficients[0] = 0.;  // 2
+    fits[2].centre_height = 0.5; fits[2].coefficients[0] = 0.;  // 0.5
     NL_CHECK_NEAR(NL::residual_spread(fits), 1.4826, 1e-12);
     fits[0].rms_residual = 3.; fits[1].rms_residual = 1.; fits[2].rms_residual = 2.;
     NL_CHECK_NEAR(NL::estimate_normal_noise(fits), 2., 0.);

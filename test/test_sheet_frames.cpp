@@ -53,25 +53,25 @@ static void sheet_fit_keeps_to_the_centres_plane()
   NL_CHECK_NEAR(plain.centre_height, -1., 1e-12);
   // The plain quadric averages both planes: the centre is fitted near halfway (the two grids are
   // offset, so not exactly at the mean), far from its own plane.
-  NL_CHECK_NEAR(plain.fitted_height, 0., 0.1);
+  NL_CHECK_NEAR(plain.fitted_height(), 0., 0.1);
   NL_CHECK(plain.rms_residual > 0.9);
   // The sheet fit starts from the centre's 8 nearest points (its own plane) and keeps to it: with
   // sigma 0.1 the other plane is 20 sigma away, its weights are exp(-200) (zero in practice).
   NL::Sheet_weights sheet;
   sheet.sigma = 0.1;
   const NL::Height_fit fit = NL::fit_height(p, row.data(), row.data() + row.size(), 0, f, 1., sheet);
-  NL_CHECK_NEAR(fit.fitted_height, -1., 1e-9);
+  NL_CHECK_NEAR(fit.fitted_height(), -1., 1e-9);
   NL_CHECK_NEAR(fit.rms_residual, 0., 1e-9);
   // The fitted quadric is the plane z = 0 everywhere: fitted_height_at() of any own point is -1.
   NL_CHECK_NEAR(NL::fitted_height_at(fit, p[0], f, f.tangent2(), Eigen::Vector3d(2.5, -1.5, 0.)), -1., 1e-9);
   // Without sheet weights (sigma 0) the fit is the plain one, to the bit.
   const NL::Height_fit off = NL::fit_height(p, row.data(), row.data() + row.size(), 0, f, 1., NL::Sheet_weights());
-  NL_CHECK(off.fitted_height == plain.fitted_height && off.rms_residual == plain.rms_residual);
+  NL_CHECK(off.fitted_height() == plain.fitted_height() && off.rms_residual == plain.rms_residual);
   // A wall as thick as the noise cannot be told from it: the weights no longer separate (the
   // fit moves off the centre's plane), as expected.
   const NL::Height_fit blurred = NL::fit_height(p, row.data(), row.data() + row.size(), 0, f, 1., [] {
     NL::Sheet_weights s; s.sigma = 1.; return s; }());
-  NL_CHECK(blurred.fitted_height > -0.9);
+  NL_CHECK(blurred.fitted_height() > -0.9);
 }
 
 static void tilt_turns_the_frame_to_the_plane()
@@ -101,7 +101,7 @@ static void tilt_turns_the_frame_to_the_plane()
   const NL::Height_fit again = NL::fit_height(p, row.data(), row.data() + row.size(), 0, g, 2., sheet);
   NL_CHECK_NEAR(again.coefficients[1], 0., 1e-9);
   NL_CHECK_NEAR(again.coefficients[2], 0., 1e-9);
-  NL_CHECK_NEAR(again.fitted_height, again.centre_height, 1e-9);
+  NL_CHECK_NEAR(again.fitted_height(), again.centre_height, 1e-9);
   // A flipped normal stays flipped: the orientation from the MST is kept.
   NL::Oriented_frame flipped = f;
   NL::flip(flipped);
@@ -197,13 +197,13 @@ static void reweighting_never_rests_a_quadric_on_six_points()
   sheet.sigma = s;
   sheet.core = 6;
   const NL::Height_fit fit = NL::fit_height(p, rows.data(), rows.data() + rows.size(), 0, f, 1., sheet);
-  NL_CHECK(std::isfinite(fit.fitted_height));
-  NL_CHECK(std::abs(fit.fitted_height) < 2.5 * s);
+  NL_CHECK(std::isfinite(fit.fitted_height()));
+  NL_CHECK(std::abs(fit.fitted_height()) < 2.5 * s);
   // Without the guard (a minimum of 0 effective points) the same patch gets the quadric through
   // the cluster: this is the failure the guard exists for.
   sheet.min_effective_points = 0.;
   const NL::Height_fit unguarded = NL::fit_height(p, rows.data(), rows.data() + rows.size(), 0, f, 1., sheet);
-  NL_CHECK(std::abs(unguarded.fitted_height) > 5. * s);
+  NL_CHECK(std::abs(unguarded.fitted_height()) > 5. * s);
 }
 
 int main()

@@ -5,16 +5,22 @@
 #define CGAL_NONLOCAL_SMOOTHING_INTERNAL_COMPACT_PATCHES_H
 
 #include <CGAL/Nonlocal_smoothing/internal/block_nearest_search.h>
+#include <CGAL/Nonlocal_smoothing/internal/freed_memory.h>
 #include <CGAL/Nonlocal_smoothing/internal/indices.h>
 #include <CGAL/Nonlocal_smoothing/internal/neighbor_index.h>
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
 #include <CGAL/Nonlocal_smoothing/internal/point_loop.h>
 
+#include <CGAL/assertions.h>
+
 #include <Eigen/Core>
+
+#include <boost/range/iterator_range.hpp>
 
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <utility>
@@ -33,15 +39,27 @@ namespace internal {
 // 16 bits for about 95% of the members at 1M points (98% at 100k). The others, where the patch
 // crosses the border of two distant stretches of the curve, take the escape value and are stored in
 // full in an overflow array. A row is decoded in order into a buffer, in the order it was stored.
+//
+// The rows are stored by rank, in blocks of `block_rows` consecutive ranks: the last stage that
+// reads them (`for_each_point_releasing_rows()`) frees each block once it has been read, so that
+// its own output never coexists with all the rows.
 struct Compact_patches
 {
   static constexpr std::int16_t escape = (std::numeric_limits<std::int16_t>::min)();
+  // About 1 MB of rows per block at K = 120.
+  static constexpr std::size_t block_rows = 4096;
 
   std::size_t stride = 0;
   std::vector<Index> visit_order;    // the Hilbert order of `Patches::visit_order`
   std::vector<Index> rank;           // rank[visit_order[r]] = r
-  std::vector<std::int16_t> deltas;  // size() * stride: rank of the member minus rank of the centre, or `escape`
-  std::vector<Index> sizes;          // one per point
+  // Block b: stride values for each rank r in [b block_rows, (b + 1) block_rows): rank of the
+  // member minus rank of the centre, or `escape`. Null once freed.
+  std::vector<std::unique_ptr<std::int16_t[]> > delta_blocks;
+  // The number of members of each row: one per point for radius patches; for k-nearest patches,
+  // whose rows all have min(K, N) members, empty and `uniform_size` instead.
+  std::vector<Index> sizes;
+  Index uniform_size = 0;
+  std::size_t count = 0;             // the number of rows (points)
   std::vector<Index> overflow_begin; // where the escaped members of row i start in `overflow`
   std::vector<Index> overflow;
   // k-nearest patches only (empty for radius patches): the squared distance of the farthest
@@ -50,25 +68,47 @@ struct Compact_patches
   // update recognises the own patch in its window without the rows.
   std::vector<double> reach;
 
-  std::size_t size() const { return sizes.size(); }
+  std::size_t size() const { return count; }
+  Index row_size(std::size_t i) const { return sizes.empty() ? uniform_size : sizes[i]; }
+
+  // Allocates the blocks of `n` rows (zeroed).
+  void allocate_rows(std::size_t n)
+  {
+    delta_blocks.clear();
+    for(std::size_t first = 0; first < n; first += block_rows)
+      delta_blocks.emplace_back(new std::int16_t[(std::min)(block_rows, n - first) * stride]());
+  }
+
+  // The stored values of row i (`stride` of them, the first `row_size(i)` used).
+  std::int16_t* encoded_row(std::size_t i)
+  {
+    return delta_blocks[rank[i] / block_rows].get() + (rank[i] % block_rows) * stride;
+  }
+  const std::int16_t* encoded_row(std::size_t i) const
+  {
+    return delta_blocks[rank[i] / block_rows].get() + (rank[i] % block_rows) * stride;
+  }
 
   // Frees the rows (what the update does not need: `visit_order` and `reach` stay).
   void release_rows()
   {
     std::vector<Index>().swap(rank);
-    std::vector<std::int16_t>().swap(deltas);
+    std::vector<std::unique_ptr<std::int16_t[]> >().swap(delta_blocks);
     std::vector<Index>().swap(sizes);
     std::vector<Index>().swap(overflow_begin);
     std::vector<Index>().swap(overflow);
   }
 
   // Row i, decoded into `buffer` (resized as needed).
-  Patch_row row(std::size_t i, std::vector<Index>& buffer) const
+  Patch_row row(std::size_t i, std::vector<Index>& buffer) const { return leading(i, stride, buffer); }
+
+  // The first m members of row i (all of them if it has fewer), decoded into `buffer`.
+  Patch_row leading(std::size_t i, std::size_t m, std::vector<Index>& buffer) const
   {
-    const Index n = sizes[i];
-    if(buffer.size() < stride)
-      buffer.resize(stride);
-    const std::int16_t* d = deltas.data() + i * stride;
+    const Index n = Index((std::min)(m, std::size_t(row_size(i))));
+    if(buffer.size() < n)
+      buffer.resize(n);
+    const std::int16_t* d = encoded_row(i);
     const Index* escaped = overflow.data() + overflow_begin[i];
     const std::int64_t base = rank[i];
     for(Index c = 0; c < n; ++c)
@@ -76,6 +116,31 @@ struct Compact_patches
     return Patch_row(buffer.data(), buffer.data() + n);
   }
 };
+
+// `f(i)` for every point, block by block of the visit order (each block through
+// `for_each_index()`, one unit of progress per point), each block's rows freed once `f` has seen
+// them (and its pages returned to the system: `return_freed_memory()`), and every row array at the
+// end: for the last stage that reads the rows. Returns false if `advance` stopped it, the rows then
+// partly freed.
+template <typename ConcurrencyTag, typename Advance, typename Function>
+bool for_each_point_releasing_rows(Compact_patches& patches, Advance& advance, const Function& f)
+{
+  const std::size_t n = patches.size();
+  CGAL_precondition(patches.visit_order.size() == n);
+  for(std::size_t b = 0, first = 0; first < n; ++b, first += Compact_patches::block_rows)
+  {
+    const std::size_t last = (std::min)(n, first + Compact_patches::block_rows);
+    if(!for_each_index<ConcurrencyTag>(boost::make_iterator_range(patches.visit_order.begin() + std::ptrdiff_t(first),
+                                                                  patches.visit_order.begin() + std::ptrdiff_t(last)),
+                                       advance, f))
+      return false;
+    patches.delta_blocks[b].reset();
+    return_freed_memory();
+  }
+  patches.release_rows();
+  return_freed_memory();
+  return true;
+}
 
 // How many of a k-nearest patch's members come first, by increasing distance: the stages that
 // read a row's leading members (the sheet fits' core, the noise's core fits, the orientation
@@ -127,8 +192,10 @@ bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const N
   patches.rank.assign(n, 0);
   for(std::size_t r = 0; r < n; ++r)
     patches.rank[patches.visit_order[r]] = Index(r);
-  patches.deltas.assign(n * k, 0);
-  patches.sizes.assign(n, 0);
+  patches.allocate_rows(n);
+  patches.count = n;
+  patches.uniform_size = Index((std::min<std::size_t>)(k, n));
+  patches.sizes.assign(radius == 0. ? 0 : n, 0);
   patches.overflow_begin.assign(n, 0);
   patches.overflow.clear();
   patches.reach.assign(radius == 0. ? n : 0, 0.);
@@ -137,8 +204,11 @@ bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const N
   auto store = [&](Index i, const Index* row, Index size)
   {
     static thread_local std::vector<Index> escaped;
-    patches.sizes[i] = size;
-    std::int16_t* d = patches.deltas.data() + std::size_t(i) * k;
+    if(radius != 0.)
+      patches.sizes[i] = size;
+    else if(size != patches.uniform_size) // `Block_nearest_search` gives min(K, N) - 1 others
+      throw std::logic_error("nonlocal smoothing: a k-nearest patch of unexpected size");
+    std::int16_t* d = patches.encoded_row(i);
     const std::int64_t base = patches.rank[i];
     escaped.clear();
     for(Index c = 0; c < size; ++c)

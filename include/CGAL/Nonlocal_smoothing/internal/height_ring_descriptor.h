@@ -4,10 +4,13 @@
 #ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_HEIGHT_RING_DESCRIPTOR_H
 #define CGAL_NONLOCAL_SMOOTHING_INTERNAL_HEIGHT_RING_DESCRIPTOR_H
 
+#include <CGAL/Nonlocal_smoothing/internal/compact_patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/freed_memory.h>
 #include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
 #include <CGAL/Nonlocal_smoothing/internal/point_loop.h>
 #include <CGAL/Nonlocal_smoothing/internal/ring_count_histogram.h>
+#include <CGAL/Nonlocal_smoothing/internal/streaming_median.h>
 
 #include <CGAL/for_each.h>
 
@@ -18,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 /// \cond SKIP_IN_MANUAL
@@ -31,11 +35,14 @@ namespace internal {
 struct Height_fit
 {
   double centre_height = 0.;  // c_i = (p_i - mean_i).n_i
-  double fitted_height = 0.;  // a_i: the local quadric h(u,v) fitted to the whole patch, at (0,0)
   double rms_residual = 0.;   // sqrt(sum of squared residuals / (n - 6)): the patch's noise level
   double radius = 0.;         // largest tangential distance of a patch point from p_i
   std::array<double, 6> coefficients{{0., 0., 0., 0., 0., 0.}}; // the quadric, in (u, v) scaled by inverse_scale
   double inverse_scale = 1.;
+
+  // a_i: the local quadric h(u,v) fitted to the whole patch, at (0,0) (its constant coefficient,
+  // not stored twice: 8 bytes per point at the iteration's peak).
+  double fitted_height() const { return coefficients[0]; }
 };
 
 // Least-squares quadric h = a + b u + c v + d u^2 + e uv + f v^2 over all points of the patch (the
@@ -173,7 +180,6 @@ inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const I
     ssr += w * r * r;
     sw += w;
   }
-  fit.fitted_height = coef[0];
   // Gaussian weights of width tau shrink the weighted variance of Gaussian noise sigma by
   // tau^2 / (sigma^2 + tau^2); tau is a fixed multiple of sigma, so the factor is known.
   const double correction = robust ? std::sqrt(1. + 1. / (sheet.tau_in_sigmas * sheet.tau_in_sigmas)) : 1.;
@@ -279,13 +285,7 @@ inline Height_ring_descriptor height_ring_descriptor(const std::vector<Eigen::Ve
 // Median of the patch radii: the ring scale r0 shared by all descriptors.
 inline double median_radius(const std::vector<Height_fit>& fits)
 {
-  std::vector<double> r(fits.size());
-  for(std::size_t i = 0; i < fits.size(); ++i)
-    r[i] = fits[i].radius;
-  if(r.empty())
-    return 0.;
-  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
-  return r[r.size() / 2];
+  return streaming_median(fits.size(), [&](std::size_t i) { return fits[i].radius; });
 }
 
 // The height fit of every patch (`fit_height()`), written into `fits` (sized to the points), one
@@ -299,12 +299,8 @@ bool compute_height_fits(const std::vector<Eigen::Vector3d>& points, const Patch
 {
   const std::size_t n = points.size();
   fits.resize(n);
-  // Row i up to `row_limit` points.
-  auto leading = [&](std::size_t i, std::vector<Index>& buffer)
-  {
-    const Patch_row row = patches.row(i, buffer);
-    return Patch_row(row.begin(), row.begin() + (std::min)(row.size(), row_limit));
-  };
+  // Row i up to `row_limit` points (only those decoded).
+  auto leading = [&](std::size_t i, std::vector<Index>& buffer) { return patches.leading(i, row_limit, buffer); };
   // The conditioning scale first (the median patch radius): it only changes rounding. Counted
   // with the fits, as one unit of progress per point.
   No_progress always;
@@ -336,6 +332,29 @@ std::vector<Height_fit> compute_height_fits(const std::vector<Eigen::Vector3d>& 
   return fits;
 }
 
+// The descriptor of patch i and its ring counts, for the loops below.
+template <typename PatchRows>
+struct Height_ring_descriptor_task
+{
+  const std::vector<Eigen::Vector3d>& points;
+  const PatchRows& patches;
+  const std::vector<Oriented_frame>& frames;
+  double r0;
+  const Height_ring_layout& layout;
+  Ring_count_histogram<Height_ring_layout::rings>& counts;
+
+  Height_ring_descriptor operator()(Index i) const
+  {
+    static thread_local std::vector<Index> buffer;
+    const Patch_row row = patches.row(i, buffer);
+    Ring_counts c;
+    const Height_ring_descriptor d =
+      height_ring_descriptor(points, row.begin(), row.end(), i, frames[i], r0, layout, c);
+    counts.add(c);
+    return d;
+  }
+};
+
 // The descriptor of every patch, and its ring counts added to `counts` (whose maximum count must
 // be at least the patches' stride); one unit of progress per point; false if `advance` stopped it.
 template <typename ConcurrencyTag, typename PatchRows, typename Advance>
@@ -346,14 +365,40 @@ bool compute_height_ring_descriptors(const std::vector<Eigen::Vector3d>& points,
                                      const Height_ring_layout& layout = Height_ring_layout())
 {
   descriptors.resize(points.size());
-  return for_each_point<ConcurrencyTag>(points.size(), patches.visit_order, advance, [&](Index i)
-  {
-    static thread_local std::vector<Index> buffer;
-    const Patch_row row = patches.row(i, buffer);
-    Ring_counts c;
-    descriptors[i] = height_ring_descriptor(points, row.begin(), row.end(), i, frames[i], r0, layout, c);
-    counts.add(c);
-  });
+  const Height_ring_descriptor_task<PatchRows> task{points, patches, frames, r0, layout, counts};
+  return for_each_point<ConcurrencyTag>(points.size(), patches.visit_order, advance,
+                                        [&](Index i) { descriptors[i] = task(i); });
+}
+
+// The same, the descriptors being the last stage that reads the rows: each block of rows is freed
+// once its descriptors are computed, and all rows at the end (see
+// `for_each_point_releasing_rows()`), so that the descriptors and the rows never coexist in full.
+// The descriptors are written by rank, in the visit order, into memory not written before, whose
+// pages become resident block by block as the rows' pages are returned; they are put in index
+// order once the rows are gone.
+template <typename ConcurrencyTag, typename Advance>
+bool compute_height_ring_descriptors_releasing_rows(const std::vector<Eigen::Vector3d>& points,
+                                                    Compact_patches& patches,
+                                                    const std::vector<Oriented_frame>& frames, double r0,
+                                                    Advance& advance,
+                                                    std::vector<Height_ring_descriptor>& descriptors,
+                                                    Ring_count_histogram<Height_ring_layout::rings>& counts,
+                                                    const Height_ring_layout& layout = Height_ring_layout())
+{
+  const std::size_t n = points.size();
+  const std::vector<Index>& visit_order = patches.visit_order;
+  CGAL_precondition(visit_order.size() == n);
+  std::unique_ptr<Height_ring_descriptor[]> by_rank(new Height_ring_descriptor[n]); // not initialised
+  const Height_ring_descriptor_task<Compact_patches> task{points, patches, frames, r0, layout, counts};
+  if(!for_each_point_releasing_rows<ConcurrencyTag>(patches, advance,
+                                                    [&](Index i) { by_rank[patches.rank[i]] = task(i); }))
+    return false;
+  descriptors.resize(n);
+  for(std::size_t r = 0; r < n; ++r)
+    descriptors[visit_order[r]] = by_rank[r];
+  by_rank.reset();
+  return_freed_memory();
+  return true;
 }
 
 } // namespace internal

@@ -16,6 +16,7 @@
 #include <CGAL/Nonlocal_smoothing/internal/normal_noise_estimation.h>
 #include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
 #include <CGAL/Nonlocal_smoothing/internal/compact_patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/freed_memory.h>
 #include <CGAL/Nonlocal_smoothing/internal/progress.h>
 #include <CGAL/Nonlocal_smoothing/internal/sheet_frames.h>
 #include <CGAL/Nonlocal_smoothing/internal/stopwatch.h>
@@ -95,12 +96,14 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
   // The frames, fits and descriptors do not search: the KD-tree (about 64 bytes per point) is
   // built again for the update rather than kept through the iteration's peak.
   index.reset();
+  return_freed_memory();
   times.neighbors = watch.lap();
 
   std::vector<Oriented_frame> frames;
   if(!compute_pca_frames<ConcurrencyTag>(positions, patches, advance, frames))
     return false;
   mst_orient_frames<ConcurrencyTag>(positions, patches, frames, graph_k, advance);
+  return_freed_memory(); // the orientation's graph
   if(progress.stopped())
     return false;
   // The noise, measured first on the core of each patch (its nearest points, which stay on the
@@ -142,12 +145,18 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
   std::vector<Height_ring_descriptor> descriptors;
   {
     Ring_count_histogram<Height_ring_layout::rings> counts(patches.stride);
-    if(!compute_height_ring_descriptors<ConcurrencyTag>(positions, patches, frames, r0 > 0. ? r0 : 1., advance,
-                                                        descriptors, counts))
+    // The update recognises k-nearest patches by their reach: their rows are freed as the
+    // descriptors are computed, block by block (the descriptors would otherwise be the peak's
+    // 96 bytes per point on top of the rows' 260).
+    const double scale = r0 > 0. ? r0 : 1.;
+    const bool computed =
+      radius == 0.
+        ? compute_height_ring_descriptors_releasing_rows<ConcurrencyTag>(positions, patches, frames, scale, advance,
+                                                                         descriptors, counts)
+        : compute_height_ring_descriptors<ConcurrencyTag>(positions, patches, frames, scale, advance, descriptors,
+                                                          counts);
+    if(!computed)
       return false;
-    // The update recognises k-nearest patches by their reach: their rows are no longer needed.
-    if(radius == 0.)
-      patches.release_rows();
     normalize_descriptors(descriptors, counts, sigma);
   }
   times.descriptors = watch.lap();
@@ -159,7 +168,7 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
   param.sheet_tau = settings.sheet_peers ? sheet.tau_in_sigmas * sheet.sigma : 0.;
   double sum = 0.;
   for(const Height_fit& f : fits)
-    sum += f.centre_height - f.fitted_height;
+    sum += f.centre_height - f.fitted_height();
   param.global_mean_residual = sum / double(n);
 
   // The points are visited by rank in the patches' visit order, which the windows' blocks follow.
@@ -228,6 +237,7 @@ bool improved_pipeline(std::vector<Eigen::Vector3d>& positions, const Improved_s
     // they would be the peak's 32 bytes per point too many.
     std::vector<Eigen::Vector3d>().swap(updated);
     std::vector<std::size_t>().swap(peer_count);
+    return_freed_memory(); // the iteration's KD-tree, fits, frames and descriptors
     stats.iterations.push_back(is);
     ++stats.iterations_done;
   }

@@ -87,7 +87,7 @@ normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
     for(const Index* it = patch_begin; it != patch_end; ++it)
     {
       sw += 1.; sw2 += 1.;
-      swr += fits[*it].centre_height - fits[*it].fitted_height;
+      swr += fits[*it].centre_height - fits[*it].fitted_height();
     }
   }
   else if(param.peers == Normal_height_peers::ALL)
@@ -132,7 +132,7 @@ normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
       }
       const double w = std::exp(-exponent);
       sw += w; sw2 += w * w;
-      swr += w * (fits[*it].centre_height - fits[*it].fitted_height);
+      swr += w * (fits[*it].centre_height - fits[*it].fitted_height());
     }
   }
   double correction = 0.;
@@ -147,7 +147,7 @@ normal_height_update(Index i, const std::vector<Eigen::Vector3d>& points,
     correction = den > 0. ? m * m * m / den : 0.;
     result.effective_peers = sw * sw / sw2;
   }
-  const double target = fi.fitted_height + correction;
+  const double target = fi.fitted_height() + correction;
   result.position = points[i] + param.damping * (target - fi.centre_height) * frames[i].normal;
   return result;
 }

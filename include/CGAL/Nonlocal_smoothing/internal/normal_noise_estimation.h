@@ -5,6 +5,7 @@
 #define CGAL_NONLOCAL_SMOOTHING_INTERNAL_NORMAL_NOISE_ESTIMATION_H
 
 #include <CGAL/Nonlocal_smoothing/internal/height_ring_descriptor.h>
+#include <CGAL/Nonlocal_smoothing/internal/streaming_median.h>
 
 #include <algorithm>
 #include <cmath>
@@ -29,12 +30,11 @@ inline double median_of(std::vector<double> v)
 // patches across sharp features, whose residuals also hold the shape. On a sampled surface with
 // Gaussian noise of standard deviation sigma this is within a few percent of sigma (see
 // doc/design_notes.md), which lets every later scale follow the data instead of a user threshold.
+// The medians of the fits are taken without a copy of the values (`streaming_median()`): they
+// run at the iteration's peak.
 inline double estimate_normal_noise(const std::vector<Height_fit>& fits)
 {
-  std::vector<double> r(fits.size());
-  for(std::size_t i = 0; i < fits.size(); ++i)
-    r[i] = fits[i].rms_residual;
-  return median_of(r);
+  return streaming_median(fits.size(), [&](std::size_t i) { return fits[i].rms_residual; });
 }
 
 // The same median on small patches of `k` points, made unbiased: the dof-corrected residual of a
@@ -54,10 +54,10 @@ inline double estimate_normal_noise_small_patches(const std::vector<Height_fit>&
 // standard deviation for pure noise): the noise of one residual in the non-local mean.
 inline double residual_spread(const std::vector<Height_fit>& fits)
 {
-  std::vector<double> r(fits.size());
-  for(std::size_t i = 0; i < fits.size(); ++i)
-    r[i] = std::abs(fits[i].centre_height - fits[i].fitted_height);
-  return 1.4826 * median_of(r);
+  return 1.4826 * streaming_median(fits.size(), [&](std::size_t i)
+  {
+    return std::abs(fits[i].centre_height - fits[i].fitted_height());
+  });
 }
 
 // Rescales descriptors to noise units: component k is divided by sigma / sqrt(m_k), m_k the median

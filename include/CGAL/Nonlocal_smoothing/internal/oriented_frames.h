@@ -7,15 +7,18 @@
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
 #include <CGAL/Nonlocal_smoothing/internal/point_loop.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/for_each.h>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
+#include <boost/heap/d_ary_heap.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -82,9 +85,9 @@ std::vector<Oriented_frame> compute_pca_frames(const std::vector<Eigen::Vector3d
 }
 
 // The Riemannian graph of `mst_orient_frames()` in compressed rows: each point joined to the first
-// `graph_k` other members of its patch, symmetrised, each row sorted and without repeats. Rows are
-// filled in parallel from the patches and the reversed edges counted first, so that the graph
-// takes two arrays (about 2 graph_k indices per point) instead of one vector per point.
+// `graph_k` other members of its patch, symmetrised, each row sorted and without repeats. The rows
+// are sized by counting the edges first, so that the graph takes two arrays (about 1.4 graph_k
+// indices per point) instead of one vector per point.
 struct Riemannian_graph
 {
   std::vector<std::size_t> offsets; // row i is neighbors[offsets[i], offsets[i + 1])
@@ -94,56 +97,71 @@ struct Riemannian_graph
   const Index* end(std::size_t i) const { return neighbors.data() + offsets[i + 1]; }
 };
 
+// `visit(j, c)` for the first `graph_k` members j of patch i other than i, c = 0, 1, ...
+template <typename PatchRows, typename Visit>
+void for_each_graph_edge(const PatchRows& patches, std::size_t i, unsigned int graph_k,
+                         std::vector<Index>& buffer, const Visit& visit)
+{
+  unsigned int taken = 0;
+  const Patch_row row = patches.leading(i, std::size_t(graph_k) + 1, buffer);
+  for(const Index* it = row.begin(); it != row.end() && taken < graph_k; ++it)
+    if(*it != Index(i))
+      visit(*it, taken++);
+}
+
+// `graph_k` is at most 16 (one bit per out-edge below).
 template <typename ConcurrencyTag, typename PatchRows>
 Riemannian_graph riemannian_graph(const PatchRows& patches, unsigned int graph_k)
 {
+  CGAL_precondition(graph_k <= 16);
   const std::size_t n = patches.size();
-  std::vector<Index> buffer; // the rows are read sequentially
-  auto out_edges = [&](std::size_t i, auto&& visit)
+  No_progress always;
+  // Bit c of mutual[i]: the c-th out-edge (i, j) of i is one of j's out-edges too. Its reverse is
+  // then not added to j's row, which has i already: the rows are built without repeats, and the
+  // graph never holds the mutual edges twice (a third of the array).
+  std::vector<std::uint16_t> mutual(n, 0);
+  for_each_point<ConcurrencyTag>(n, always, [&](Index i)
   {
-    unsigned int taken = 0;
-    const Patch_row row = patches.row(i, buffer);
-    for(const Index* it = row.begin(); it != row.end() && taken < graph_k; ++it)
-      if(*it != Index(i))
-      {
-        visit(*it);
-        ++taken;
-      }
-  };
-  // Degrees: the out-edges of i plus the edges pointing at i (counted sequentially: a scatter).
-  std::vector<std::size_t> degree(n + 1, 0);
+    static thread_local std::vector<Index> own, other;
+    for_each_graph_edge(patches, i, graph_k, own, [&](Index j, unsigned int c)
+    {
+      bool found = false;
+      for_each_graph_edge(patches, j, graph_k, other, [&](Index l, unsigned int) { found = found || l == i; });
+      if(found)
+        mutual[i] = std::uint16_t(mutual[i] | (1u << c));
+    });
+  });
+  std::vector<Index> buffer; // the rows are read sequentially
+  // Degrees: the out-edges of i plus the edges pointing at i that are not mutual (counted
+  // sequentially: a scatter). A degree is at most graph_k plus an in-degree below the point count:
+  // an Index holds it.
+  std::vector<Index> degree(n, 0);
   for(std::size_t i = 0; i < n; ++i)
-    out_edges(i, [&](Index j) { ++degree[i]; ++degree[j]; });
+    for_each_graph_edge(patches, i, graph_k, buffer, [&](Index j, unsigned int c)
+    {
+      ++degree[i];
+      if(!((mutual[i] >> c) & 1u))
+        ++degree[j];
+    });
   Riemannian_graph g;
   g.offsets.assign(n + 1, 0);
   for(std::size_t i = 0; i < n; ++i)
     g.offsets[i + 1] = g.offsets[i] + degree[i];
   g.neighbors.resize(g.offsets[n]);
-  std::vector<std::size_t>& fill = degree; // reused as the write position of each row
+  std::vector<Index>& fill = degree; // reused as the number written in each row
+  std::fill(fill.begin(), fill.end(), Index(0));
   for(std::size_t i = 0; i < n; ++i)
-    fill[i] = g.offsets[i];
-  for(std::size_t i = 0; i < n; ++i)
-    out_edges(i, [&](Index j) { g.neighbors[fill[i]++] = j; g.neighbors[fill[j]++] = Index(i); });
-  // Sorted rows without repeats, compacted in place (rows only shrink).
-  No_progress always;
+    for_each_graph_edge(patches, i, graph_k, buffer, [&](Index j, unsigned int c)
+    {
+      g.neighbors[g.offsets[i] + fill[i]++] = j;
+      if(!((mutual[i] >> c) & 1u))
+        g.neighbors[g.offsets[j] + fill[j]++] = Index(i);
+    });
   for_each_point<ConcurrencyTag>(n, always, [&](Index i)
   {
-    Index* b = g.neighbors.data() + g.offsets[i];
-    Index* e = g.neighbors.data() + g.offsets[i + 1];
-    std::sort(b, e);
-    fill[i] = std::size_t(std::unique(b, e) - b);
+    Index* row = g.neighbors.data();
+    std::sort(row + g.offsets[i], row + g.offsets[i + 1]);
   });
-  std::size_t written = 0;
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    const std::size_t begin = g.offsets[i];
-    g.offsets[i] = written;
-    std::copy(g.neighbors.begin() + begin, g.neighbors.begin() + begin + fill[i], g.neighbors.begin() + written);
-    written += fill[i];
-  }
-  g.offsets[n] = written;
-  g.neighbors.resize(written);
-  g.neighbors.shrink_to_fit();
   return g;
 }
 
@@ -174,42 +192,62 @@ std::size_t mst_orient_frames(const std::vector<Eigen::Vector3d>& points, const 
     centroid += p;
   centroid /= double(n);
 
-  // Seeds in order of decreasing distance to the centroid (ties: smaller index first).
+  // Seeds in order of decreasing distance to the centroid (ties: smaller index first); the
+  // distances are computed in the comparison rather than stored (8 bytes per point at the stage's
+  // peak), by the same expression, so the order is that of stored distances.
   std::vector<Index> order(n);
   for(std::size_t i = 0; i < n; ++i)
     order[i] = Index(i);
-  std::vector<double> far(n);
-  for(std::size_t i = 0; i < n; ++i)
-    far[i] = (points[i] - centroid).squaredNorm();
-  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return far[a] > far[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b)
+  {
+    return (points[a] - centroid).squaredNorm() > (points[b] - centroid).squaredNorm();
+  });
 
+  // Prim's frontier holds each vertex once, with its lightest edge to the tree so far (weight, then
+  // parent, smallest first) lowered as lighter ones appear: the vertices leave it in the order, and
+  // with the parents, in which a queue of every edge met (the textbook lazy version) would first
+  // yield them, but the frontier of a surface is far smaller than the edges met (the lazy queue was
+  // the largest array of the iteration, up to 20 edges of 16 bytes per point).
   typedef std::pair<double, std::pair<Index, Index> > Item; // (weight, (vertex, parent))
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item> > heap;
-  std::vector<char> done(n, 0);
+  typedef boost::heap::d_ary_heap<Item, boost::heap::arity<4>, boost::heap::mutable_<true>,
+                                  boost::heap::compare<std::greater<Item> > > Frontier;
+  Frontier frontier;
+  std::vector<Frontier::handle_type> in_frontier(n);
+  enum State : char { UNSEEN, IN_FRONTIER, DONE };
+  std::vector<char> state(n, UNSEEN);
   std::size_t components = 0;
   for(Index seed : order)
   {
-    if(done[seed])
+    if(state[seed] == DONE)
       continue;
     ++components;
     if(frames[seed].normal.dot(points[seed] - centroid) < 0.)
       flip(frames[seed]);
-    heap.push(Item(0., std::make_pair(seed, seed)));
-    while(!heap.empty())
+    in_frontier[seed] = frontier.push(Item(0., std::make_pair(seed, seed)));
+    state[seed] = IN_FRONTIER;
+    while(!frontier.empty())
     {
-      const Item top = heap.top();
-      heap.pop();
+      const Item top = frontier.top();
+      frontier.pop();
       const Index v = top.second.first, parent = top.second.second;
-      if(done[v])
-        continue;
-      done[v] = 1;
+      state[v] = DONE;
       if(!advance())
         return components;
       if(v != parent && frames[v].normal.dot(frames[parent].normal) < 0.)
         flip(frames[v]);
       for(const Index* w = adjacency.begin(v); w != adjacency.end(v); ++w)
-        if(!done[*w])
-          heap.push(Item(1. - std::abs(frames[v].normal.dot(frames[*w].normal)), std::make_pair(*w, v)));
+      {
+        if(state[*w] == DONE)
+          continue;
+        const Item edge(1. - std::abs(frames[v].normal.dot(frames[*w].normal)), std::make_pair(*w, v));
+        if(state[*w] == UNSEEN)
+        {
+          in_frontier[*w] = frontier.push(edge);
+          state[*w] = IN_FRONTIER;
+        }
+        else if(edge < *in_frontier[*w])
+          frontier.update(in_frontier[*w], edge);
+      }
     }
   }
   return components;

@@ -53,6 +53,11 @@ struct Patches
   const Index* end(std::size_t i) const { return begin(i) + sizes[i]; }
   // Row i; the stages read rows through this, with a buffer that `Compact_patches` decodes into.
   Patch_row row(std::size_t i, std::vector<Index>& /* buffer */) const { return Patch_row(begin(i), end(i)); }
+  // The first m members of row i (all of them if it has fewer).
+  Patch_row leading(std::size_t i, std::size_t m, std::vector<Index>& /* buffer */) const
+  {
+    return Patch_row(begin(i), begin(i) + (std::min)(m, std::size_t(sizes[i])));
+  }
 };
 
 // Patches of every point with K points each (the point and its K-1 nearest neighbours); with
