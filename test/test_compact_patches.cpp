@@ -2,8 +2,9 @@
 // `Patches` (the same indices; the same order for radius patches, and for k-nearest patches the
 // same `sorted_patch_prefix` leading members, the nearest), for k-nearest and radius patches, on a
 // cloud large enough that some members lie more than 32767 ranks from their centre on the Hilbert
-// curve (stored in the overflow) and on small clouds where none do; sequential and parallel
-// encodings agree. The loop of the last stage that reads the rows frees them block by block.
+// curve (stored in the overflow, whose coding is checked by hand first) and on small clouds where
+// none do; sequential and parallel encodings agree. The loop of the last stage that reads the rows
+// frees them block by block.
 #include <CGAL/Nonlocal_smoothing/internal/compact_patches.h>
 #include "random_clouds.h"
 #include "test_support.h"
@@ -96,11 +97,17 @@ static void check_cloud(const std::vector<Eigen::Vector3d>& pts, unsigned int k,
     leading_right += right ? 1 : 0;
   }
   NL_CHECK(leading_right == pts.size());
-  // Exactly the far members take the overflow (the parallel run stores them in another order).
+  // Exactly the far members take the overflow (the parallel run stores them in another order),
+  // one to three values each; in k-nearest rows mostly one (after the sorted prefix a row follows
+  // the search's order, in which a row's escaped members lie near each other on the curve; radius
+  // rows are sorted by distance, which alternates between the curve's stretches).
   const std::size_t far = far_members(seq, plain);
-  NL_CHECK(seq.overflow.size() == far && par.overflow.size() == far);
   NL_CHECK(expect_far ? far > 0 : far == 0);
   NL_CHECK(escaped == far);
+  NL_CHECK(seq.overflow.size() == par.overflow.size());
+  NL_CHECK(seq.overflow.size() >= far && seq.overflow.size() <= 3 * far);
+  if(expect_far && radius == 0.)
+    NL_CHECK(double(seq.overflow.size()) < 1.5 * double(far));
 }
 
 // `for_each_point_releasing_rows()` visits every point once, block by block of the visit order,
@@ -154,8 +161,33 @@ static void check_releasing_loop(const std::vector<Eigen::Vector3d>& pts, unsign
   }
 }
 
+// The escaped ranks' coding, by hand: a difference within 16 bits takes one value, the row's
+// first rank and a jump beyond 16 bits (the escape value itself included) three.
+static void check_escaped_rank_coding()
+{
+  const std::vector<NL::Index> ranks = {70000u, 70005u, 69990u, 5u, 4000000000u, 4000000000u - 32767u,
+                                        4000000000u - 32767u - 32768u};
+  std::vector<std::int16_t> out;
+  const NL::Index* previous = nullptr;
+  for(const NL::Index& r : ranks)
+  {
+    NL::append_escaped_rank(r, previous, out);
+    previous = &r;
+  }
+  // 70000 = 1 * 65536 + 4464; 4000000000 = 61035 * 65536 + 10240, 61035 - 65536 = -4501.
+  const std::vector<std::int16_t> expected = {-32768, 1, 4464, 5, -15, -32768, 0, 5, -32768, -4501, 10240, -32767,
+                                              -32768, -4502, 10241};
+  NL_CHECK(out == expected);
+  NL::Escaped_rank_reader reader(out.data());
+  bool same = true;
+  for(NL::Index r : ranks)
+    same = same && reader.next() == r;
+  NL_CHECK(same);
+}
+
 int main()
 {
+  check_escaped_rank_coding();
   // 100k points in a cube: patches near the borders of the curve's large cells reach far ranks.
   const std::vector<Eigen::Vector3d> big = random_cube_points(100000, 3);
   check_cloud(big, 24, 0., true);

@@ -74,8 +74,9 @@ int main()
     }
     NL_CHECK(outwards == p.size());
 
-    // The compressed Riemannian graph against the plain construction: one sorted, repeat-free
-    // vector per point holding the first graph_k other patch members and the points naming it.
+    // The Riemannian graph against the plain construction: one sorted, repeat-free vector per
+    // point holding the first graph_k other patch members and the points naming it. The graph
+    // visits each of those neighbours once.
     for(unsigned int graph_k : {1u, 4u, 10u, 11u})
     {
       std::vector<std::vector<NL::Index> > plain(p.size());
@@ -99,9 +100,15 @@ int main()
       {
         const NL::Riemannian_graph g = parallel ? NL::riemannian_graph<CGAL::Parallel_if_available_tag>(patches, graph_k)
                                                 : NL::riemannian_graph<CGAL::Sequential_tag>(patches, graph_k);
-        bool same = g.offsets.size() == p.size() + 1 && g.offsets.back() == g.neighbors.size();
+        bool same = g.offsets.size() == p.size() + 1 && g.offsets.back() == g.incoming.size();
+        std::vector<NL::Index> buffer;
         for(std::size_t i = 0; same && i < p.size(); ++i)
-          same = std::vector<NL::Index>(g.begin(i), g.end(i)) == plain[i];
+        {
+          std::vector<NL::Index> visited;
+          NL::for_each_graph_neighbor(patches, g, i, buffer, [&](NL::Index j) { visited.push_back(j); });
+          std::sort(visited.begin(), visited.end());
+          same = visited == plain[i];
+        }
         NL_CHECK(same);
       }
     }

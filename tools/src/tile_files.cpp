@@ -128,10 +128,10 @@ Tile_plan plan_tiles(const std::string& input, const std::string& dir, const Til
   std::size_t budget_points = 0;
   if(request.max_memory_bytes)
   {
-    if(*request.max_memory_bytes <= tiled_run_base_bytes + 10000 * tile_bytes_per_point)
-      throw std::invalid_argument("--max-memory: at least " +
-                                  std::to_string((tiled_run_base_bytes + 10000 * tile_bytes_per_point) >> 20) +
-                                  " MiB are needed");
+    // The least budget: 10,000 points besides the program, rounded up to whole MiB.
+    const std::uint64_t least = tiled_run_base_bytes + 10000 * tile_bytes_per_point;
+    if(*request.max_memory_bytes <= least)
+      throw std::invalid_argument("--max-memory: at least " + std::to_string((least >> 20) + 1) + " MiB are needed");
     budget_points = std::size_t((*request.max_memory_bytes - tiled_run_base_bytes) / tile_bytes_per_point);
   }
   std::size_t tile_points = request.tile_points ? *request.tile_points : budget_points / 2;

@@ -46,10 +46,10 @@ struct Tile_request
   std::optional<std::uint64_t> max_memory_bytes;
 };
 
-// The memory a tile needs per point (halo included): the call's state (about 730-740 bytes a point
-// with the default K, measured by benchmark/run_scan_speed.sh), the tile's points and indices
-// (33 bytes), and a margin.
-constexpr std::uint64_t tile_bytes_per_point = 800;
+// The memory a tile needs per point (halo included): the call's state (about 480 bytes a point
+// with the default K at 100k and 1M points, measured by benchmark/run_scan_speed.sh), the tile's
+// points and indices (33 bytes), and a margin of about 15%.
+constexpr std::uint64_t tile_bytes_per_point = 600;
 // What the tool holds besides the tile: the program and its libraries (the sample the tiles are
 // cut from, at most 2^20 points, is freed before the tiles run).
 constexpr std::uint64_t tiled_run_base_bytes = std::uint64_t(64) << 20;

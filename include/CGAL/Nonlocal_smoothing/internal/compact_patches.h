@@ -38,11 +38,58 @@ namespace internal {
 // Hilbert sort): neighbours in space are mostly neighbours on the curve, so the difference fits in
 // 16 bits for about 95% of the members at 1M points (98% at 100k). The others, where the patch
 // crosses the border of two distant stretches of the curve, take the escape value and are stored in
-// full in an overflow array. A row is decoded in order into a buffer, in the order it was stored.
+// an overflow array (`append_escaped_rank()`). A row is decoded in order into a buffer, in the
+// order it was stored.
 //
 // The rows are stored by rank, in blocks of `block_rows` consecutive ranks: the last stage that
 // reads them (`for_each_point_releasing_rows()`) frees each block once it has been read, so that
 // its own output never coexists with all the rows.
+// The escaped members of a row, in the overflow array, by their ranks: a member whose rank is within
+// 16 bits of the previous escaped member's (the escaped members of a row mostly lie on one other
+// stretch of the curve) takes one value, the difference; the first member of the row and the
+// others take the escape value and the rank's two 16-bit halves. On fandisk at 1M points this is
+// about 2.3 bytes per escaped member instead of a 4-byte index.
+inline void append_escaped_rank(Index rank, const Index* previous, std::vector<std::int16_t>& out)
+{
+  static_assert(sizeof(Index) == 4, "a rank is stored as two 16-bit halves");
+  const std::int16_t escape = (std::numeric_limits<std::int16_t>::min)();
+  if(previous != nullptr)
+  {
+    const std::int64_t delta = std::int64_t(rank) - std::int64_t(*previous);
+    if(delta <= (std::numeric_limits<std::int16_t>::max)() && delta > escape)
+    {
+      out.push_back(std::int16_t(delta));
+      return;
+    }
+  }
+  out.push_back(escape);
+  out.push_back(std::int16_t(std::uint16_t(rank >> 16)));
+  out.push_back(std::int16_t(std::uint16_t(rank & 0xffffu)));
+}
+
+// Reads the ranks that `append_escaped_rank()` wrote for one row, in order.
+class Escaped_rank_reader
+{
+public:
+  explicit Escaped_rank_reader(const std::int16_t* values) : m_next(values) {}
+
+  Index next()
+  {
+    if(*m_next == (std::numeric_limits<std::int16_t>::min)())
+    {
+      m_rank = (Index(std::uint16_t(m_next[1])) << 16) | Index(std::uint16_t(m_next[2]));
+      m_next += 3;
+    }
+    else
+      m_rank = Index(std::int64_t(m_rank) + *m_next++);
+    return m_rank;
+  }
+
+private:
+  const std::int16_t* m_next;
+  Index m_rank = 0;
+};
+
 struct Compact_patches
 {
   static constexpr std::int16_t escape = (std::numeric_limits<std::int16_t>::min)();
@@ -61,7 +108,7 @@ struct Compact_patches
   Index uniform_size = 0;
   std::size_t count = 0;             // the number of rows (points)
   std::vector<Index> overflow_begin; // where the escaped members of row i start in `overflow`
-  std::vector<Index> overflow;
+  std::vector<std::int16_t> overflow;  // the escaped members' ranks (`append_escaped_rank()`)
   // k-nearest patches only (empty for radius patches): the squared distance of the farthest
   // member of each row, as `Block_nearest_search` computes it. A search over the same index finds
   // the patch's members as the points no farther than that (ties at the border aside), so the
@@ -96,7 +143,7 @@ struct Compact_patches
     std::vector<std::unique_ptr<std::int16_t[]> >().swap(delta_blocks);
     std::vector<Index>().swap(sizes);
     std::vector<Index>().swap(overflow_begin);
-    std::vector<Index>().swap(overflow);
+    std::vector<std::int16_t>().swap(overflow);
   }
 
   // Row i, decoded into `buffer` (resized as needed).
@@ -109,10 +156,10 @@ struct Compact_patches
     if(buffer.size() < n)
       buffer.resize(n);
     const std::int16_t* d = encoded_row(i);
-    const Index* escaped = overflow.data() + overflow_begin[i];
+    Escaped_rank_reader escaped(overflow.data() + overflow_begin[i]);
     const std::int64_t base = rank[i];
     for(Index c = 0; c < n; ++c)
-      buffer[c] = d[c] == escape ? *escaped++ : visit_order[std::size_t(base + d[c])];
+      buffer[c] = visit_order[d[c] == escape ? std::size_t(escaped.next()) : std::size_t(base + d[c])];
     return Patch_row(buffer.data(), buffer.data() + n);
   }
 };
@@ -203,7 +250,7 @@ bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const N
   // Stores row i in its compact form.
   auto store = [&](Index i, const Index* row, Index size)
   {
-    static thread_local std::vector<Index> escaped;
+    static thread_local std::vector<std::int16_t> escaped;
     if(radius != 0.)
       patches.sizes[i] = size;
     else if(size != patches.uniform_size) // `Block_nearest_search` gives min(K, N) - 1 others
@@ -211,13 +258,15 @@ bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const N
     std::int16_t* d = patches.encoded_row(i);
     const std::int64_t base = patches.rank[i];
     escaped.clear();
+    const Index* previous = nullptr;
     for(Index c = 0; c < size; ++c)
     {
       const std::int64_t delta = std::int64_t(patches.rank[row[c]]) - base;
       if(delta > (std::numeric_limits<std::int16_t>::max)() || delta <= Compact_patches::escape)
       {
         d[c] = Compact_patches::escape;
-        escaped.push_back(row[c]);
+        append_escaped_rank(patches.rank[row[c]], previous, escaped);
+        previous = &patches.rank[row[c]];
       }
       else
         d[c] = std::int16_t(delta);
@@ -231,10 +280,11 @@ bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const N
       patches.overflow.insert(patches.overflow.end(), escaped.begin(), escaped.end());
     }
   };
+  bool done = false;
   if(radius == 0.)
   {
     const Block_nearest_search search(index, patches.visit_order, k);
-    return for_each_point<ConcurrencyTag>(n, advance, [&](Index rank)
+    done = for_each_point<ConcurrencyTag>(n, advance, [&](Index rank)
     {
       static thread_local std::vector<Index> row;
       const Index i = search.point_at(rank);
@@ -243,14 +293,18 @@ bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const N
       store(i, row.data(), Index(row.size()));
     });
   }
-  return for_each_point<ConcurrencyTag>(n, patches.visit_order, advance, [&](Index i)
-  {
-    static thread_local std::vector<Index> row;
-    row.resize(k);
-    const Index size = index.query(i, k, radius, row.data());
-    sort_row_by_distance(points, i, row.data(), size);
-    store(i, row.data(), size);
-  });
+  else
+    done = for_each_point<ConcurrencyTag>(n, patches.visit_order, advance, [&](Index i)
+    {
+      static thread_local std::vector<Index> row;
+      row.resize(k);
+      const Index size = index.query(i, k, radius, row.data());
+      sort_row_by_distance(points, i, row.data(), size);
+      store(i, row.data(), size);
+    });
+  // The overflow grew by doubling: up to half of it would stay unused through the iteration.
+  patches.overflow.shrink_to_fit();
+  return done;
 }
 
 } // namespace internal

@@ -84,17 +84,17 @@ std::vector<Oriented_frame> compute_pca_frames(const std::vector<Eigen::Vector3d
   return frames;
 }
 
-// The Riemannian graph of `mst_orient_frames()` in compressed rows: each point joined to the first
-// `graph_k` other members of its patch, symmetrised, each row sorted and without repeats. The rows
-// are sized by counting the edges first, so that the graph takes two arrays (about 1.4 graph_k
-// indices per point) instead of one vector per point.
+// The Riemannian graph of `mst_orient_frames()`: each point joined to the first `graph_k` other
+// members of its patch, symmetrised. Those out-edges are read from the patch rows, where they are
+// stored already; the graph holds only the edges pointing at a point that it does not point back
+// at (j names i, i does not name j), in compressed rows: on a surface about 3 indices per point
+// where a symmetrised copy took 14 (with its offsets, 64 bytes per point at the orientation's
+// peak). `for_each_graph_neighbor()` visits a point's neighbours, each once.
 struct Riemannian_graph
 {
-  std::vector<std::size_t> offsets; // row i is neighbors[offsets[i], offsets[i + 1])
-  std::vector<Index> neighbors;
-
-  const Index* begin(std::size_t i) const { return neighbors.data() + offsets[i]; }
-  const Index* end(std::size_t i) const { return neighbors.data() + offsets[i + 1]; }
+  unsigned int graph_k = 0;
+  std::vector<std::size_t> offsets; // row i of `incoming` is [offsets[i], offsets[i + 1])
+  std::vector<Index> incoming;      // the points naming i that i does not name
 };
 
 // `visit(j, c)` for the first `graph_k` members j of patch i other than i, c = 0, 1, ...
@@ -109,6 +109,17 @@ void for_each_graph_edge(const PatchRows& patches, std::size_t i, unsigned int g
       visit(*it, taken++);
 }
 
+// `visit(j)` for every neighbour j of i in `graph` (built by `riemannian_graph()` from `patches`):
+// its out-edges, then its incoming edges that are not mutual.
+template <typename PatchRows, typename Visit>
+void for_each_graph_neighbor(const PatchRows& patches, const Riemannian_graph& graph, std::size_t i,
+                             std::vector<Index>& buffer, const Visit& visit)
+{
+  for_each_graph_edge(patches, i, graph.graph_k, buffer, [&](Index j, unsigned int) { visit(j); });
+  for(std::size_t e = graph.offsets[i]; e < graph.offsets[i + 1]; ++e)
+    visit(graph.incoming[e]);
+}
+
 // `graph_k` is at most 16 (one bit per out-edge below).
 template <typename ConcurrencyTag, typename PatchRows>
 Riemannian_graph riemannian_graph(const PatchRows& patches, unsigned int graph_k)
@@ -116,9 +127,8 @@ Riemannian_graph riemannian_graph(const PatchRows& patches, unsigned int graph_k
   CGAL_precondition(graph_k <= 16);
   const std::size_t n = patches.size();
   No_progress always;
-  // Bit c of mutual[i]: the c-th out-edge (i, j) of i is one of j's out-edges too. Its reverse is
-  // then not added to j's row, which has i already: the rows are built without repeats, and the
-  // graph never holds the mutual edges twice (a third of the array).
+  // Bit c of mutual[i]: the c-th out-edge (i, j) of i is one of j's out-edges too, so that j
+  // reaches i by its own row.
   std::vector<std::uint16_t> mutual(n, 0);
   for_each_point<ConcurrencyTag>(n, always, [&](Index i)
   {
@@ -131,37 +141,28 @@ Riemannian_graph riemannian_graph(const PatchRows& patches, unsigned int graph_k
         mutual[i] = std::uint16_t(mutual[i] | (1u << c));
     });
   });
-  std::vector<Index> buffer; // the rows are read sequentially
-  // Degrees: the out-edges of i plus the edges pointing at i that are not mutual (counted
-  // sequentially: a scatter). A degree is at most graph_k plus an in-degree below the point count:
-  // an Index holds it.
-  std::vector<Index> degree(n, 0);
-  for(std::size_t i = 0; i < n; ++i)
-    for_each_graph_edge(patches, i, graph_k, buffer, [&](Index j, unsigned int c)
-    {
-      ++degree[i];
-      if(!((mutual[i] >> c) & 1u))
-        ++degree[j];
-    });
+  // The incoming rows by a counting sort (sequential: a scatter). offsets[j] first counts the
+  // edges into j, then, summed, is the end of row j; each edge written moves it down by one, so that
+  // it ends at the start of row j.
   Riemannian_graph g;
+  g.graph_k = graph_k;
   g.offsets.assign(n + 1, 0);
-  for(std::size_t i = 0; i < n; ++i)
-    g.offsets[i + 1] = g.offsets[i] + degree[i];
-  g.neighbors.resize(g.offsets[n]);
-  std::vector<Index>& fill = degree; // reused as the number written in each row
-  std::fill(fill.begin(), fill.end(), Index(0));
+  std::vector<Index> buffer; // the rows are read sequentially
   for(std::size_t i = 0; i < n; ++i)
     for_each_graph_edge(patches, i, graph_k, buffer, [&](Index j, unsigned int c)
     {
-      g.neighbors[g.offsets[i] + fill[i]++] = j;
       if(!((mutual[i] >> c) & 1u))
-        g.neighbors[g.offsets[j] + fill[j]++] = Index(i);
+        ++g.offsets[j];
     });
-  for_each_point<ConcurrencyTag>(n, always, [&](Index i)
-  {
-    Index* row = g.neighbors.data();
-    std::sort(row + g.offsets[i], row + g.offsets[i + 1]);
-  });
+  for(std::size_t i = 1; i <= n; ++i)
+    g.offsets[i] += g.offsets[i - 1];
+  g.incoming.resize(g.offsets[n]);
+  for(std::size_t i = 0; i < n; ++i)
+    for_each_graph_edge(patches, i, graph_k, buffer, [&](Index j, unsigned int c)
+    {
+      if(!((mutual[i] >> c) & 1u))
+        g.incoming[--g.offsets[j]] = Index(i);
+    });
   return g;
 }
 
@@ -195,12 +196,15 @@ std::size_t mst_orient_frames(const std::vector<Eigen::Vector3d>& points, const 
   // Seeds in order of decreasing distance to the centroid (ties: smaller index first); the
   // distances are computed in the comparison rather than stored (8 bytes per point at the stage's
   // peak), by the same expression, so the order is that of stored distances.
+  // (std::sort with the index as the tie-break: the order of std::stable_sort, without its
+  // buffer of n indices.)
   std::vector<Index> order(n);
   for(std::size_t i = 0; i < n; ++i)
     order[i] = Index(i);
-  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b)
+  std::sort(order.begin(), order.end(), [&](Index a, Index b)
   {
-    return (points[a] - centroid).squaredNorm() > (points[b] - centroid).squaredNorm();
+    const double da = (points[a] - centroid).squaredNorm(), db = (points[b] - centroid).squaredNorm();
+    return da > db || (da == db && a < b);
   });
 
   // Prim's frontier holds each vertex once, with its lightest edge to the tree so far (weight, then
@@ -216,6 +220,7 @@ std::size_t mst_orient_frames(const std::vector<Eigen::Vector3d>& points, const 
   enum State : char { UNSEEN, IN_FRONTIER, DONE };
   std::vector<char> state(n, UNSEEN);
   std::size_t components = 0;
+  std::vector<Index> buffer;
   for(Index seed : order)
   {
     if(state[seed] == DONE)
@@ -235,19 +240,21 @@ std::size_t mst_orient_frames(const std::vector<Eigen::Vector3d>& points, const 
         return components;
       if(v != parent && frames[v].normal.dot(frames[parent].normal) < 0.)
         flip(frames[v]);
-      for(const Index* w = adjacency.begin(v); w != adjacency.end(v); ++w)
+      // The frontier keeps each vertex's least item, and items are totally ordered: the order in
+      // which the neighbours are visited does not change the tree.
+      for_each_graph_neighbor(patches, adjacency, v, buffer, [&](Index w)
       {
-        if(state[*w] == DONE)
-          continue;
-        const Item edge(1. - std::abs(frames[v].normal.dot(frames[*w].normal)), std::make_pair(*w, v));
-        if(state[*w] == UNSEEN)
+        if(state[w] == DONE)
+          return;
+        const Item edge(1. - std::abs(frames[v].normal.dot(frames[w].normal)), std::make_pair(w, v));
+        if(state[w] == UNSEEN)
         {
-          in_frontier[*w] = frontier.push(edge);
-          state[*w] = IN_FRONTIER;
+          in_frontier[w] = frontier.push(edge);
+          state[w] = IN_FRONTIER;
         }
-        else if(edge < *in_frontier[*w])
-          frontier.update(in_frontier[*w], edge);
-      }
+        else if(edge < *in_frontier[w])
+          frontier.update(in_frontier[w], edge);
+      });
     }
   }
   return components;
