@@ -169,6 +169,7 @@ int main()
   {
     std::uniform_real_distribution<double> unit(0., 1.);
     int screened = 0, total = 0, avx2_pairs = 0;
+    NL::Canonical_patch previous; // the candidate of the pair before, the second of a screened two
     for(int t = 0; t < 3000; ++t)
     {
       const int k = 8 + int(unit(rng) * 100);
@@ -218,10 +219,24 @@ int main()
         {
           NL_CHECK(NL::screened_flips_avx2(ca, cb, tolerance) == NL::screened_flips(NL::Screening_query(ca), cb, tolerance));
           NL_CHECK(NL::best_flip_avx2(ca, cb, tolerance) == NL::exact_best_flip(ca, cb, tolerance));
+          // Two candidates screened at once: the flips of each alone.
+          const NL::Canonical_patch* const two[2] = { &cb, &previous };
+          int flips[2] = { -1, -1 };
+          NL::best_flips_avx2<2>(ca, two, flips, tolerance);
+          NL_CHECK(flips[0] == NL::exact_best_flip(ca, cb, tolerance));
+          NL_CHECK(flips[1] == NL::exact_best_flip(ca, previous, tolerance));
         }
+        // ... and their sigmas to the last bit.
+        const NL::Canonical_patch* const two[2] = { &previous, &cb };
+        float lanes[2][8], closests[2], alone[8];
+        NL::screening_flip_offsets_pair_avx2(ca, two, lanes, closests);
+        NL_CHECK(closests[0] == NL::screening_flip_offsets_avx2(ca, previous, alone) && closests[1] == closest);
+        for(int f = 0; f < 8; ++f)
+          NL_CHECK(lanes[0][f] == alone[f] && lanes[1][f] == portable[f]);
         ++avx2_pairs;
       }
 #endif
+      previous = cb;
       for(double tolerance : { 1e-9, 0.05 })
       {
         NL_CHECK(NL::best_flip(ca, cb, tolerance) == NL::exact_best_flip(ca, cb, tolerance));

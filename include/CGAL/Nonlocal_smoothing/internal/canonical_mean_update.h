@@ -7,6 +7,7 @@
 #include <CGAL/Nonlocal_smoothing/internal/canonical_alignment.h>
 #include <CGAL/Nonlocal_smoothing/internal/flip_screening_avx2.h>
 
+#include <cstddef>
 #include <vector>
 
 /// \cond SKIP_IN_MANUAL
@@ -32,9 +33,20 @@ __attribute__((target("avx2"))) inline Eigen::Vector3d
 flipped_centre_sum_avx2(const Canonical_patch& query, const std::vector<Index>& similar,
                         const std::vector<Canonical_patch>& canonical)
 {
+  // Two candidates at a time share one screening; the sum runs in the order of `similar` all the same.
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for(Index j : similar)
-    sum += apply_flip(best_flip_avx2(query, canonical[j]), canonical[j].centre);
+  const std::size_t size = similar.size();
+  std::size_t c = 0;
+  for(; c + 1 < size; c += 2)
+  {
+    const Canonical_patch* const pair[2] = { &canonical[similar[c]], &canonical[similar[c + 1]] };
+    int flips[2];
+    best_flips_avx2<2>(query, pair, flips);
+    sum += apply_flip(flips[0], pair[0]->centre);
+    sum += apply_flip(flips[1], pair[1]->centre);
+  }
+  if(c < size)
+    sum += apply_flip(best_flip_avx2(query, canonical[similar[c]]), canonical[similar[c]].centre);
   return sum;
 }
 #endif

@@ -49,20 +49,28 @@ namespace internal {
 // stretch of the curve) takes one value, the difference; the first member of the row and the
 // others take the escape value and the rank's two 16-bit halves. On fandisk at 1M points this is
 // about 2.3 bytes per escaped member instead of a 4-byte index.
+// The 16-bit value that marks a member stored elsewhere (in the overflow array, or there as two halves).
+constexpr std::int16_t rank_escape = (std::numeric_limits<std::int16_t>::min)();
+
+// Whether a difference of ranks is stored as itself: in 16 bits and not the escape value.
+inline bool is_stored_difference(std::int64_t delta)
+{
+  return delta > rank_escape && delta <= (std::numeric_limits<std::int16_t>::max)();
+}
+
 inline void append_escaped_rank(Index rank, const Index* previous, std::vector<std::int16_t>& out)
 {
   static_assert(sizeof(Index) == 4, "a rank is stored as two 16-bit halves");
-  const std::int16_t escape = (std::numeric_limits<std::int16_t>::min)();
   if(previous != nullptr)
   {
     const std::int64_t delta = std::int64_t(rank) - std::int64_t(*previous);
-    if(delta <= (std::numeric_limits<std::int16_t>::max)() && delta > escape)
+    if(is_stored_difference(delta))
     {
       out.push_back(std::int16_t(delta));
       return;
     }
   }
-  out.push_back(escape);
+  out.push_back(rank_escape);
   out.push_back(std::int16_t(std::uint16_t(rank >> 16)));
   out.push_back(std::int16_t(std::uint16_t(rank & 0xffffu)));
 }
@@ -75,7 +83,7 @@ public:
 
   Index next()
   {
-    if(*m_next == (std::numeric_limits<std::int16_t>::min)())
+    if(*m_next == rank_escape)
     {
       m_rank = (Index(std::uint16_t(m_next[1])) << 16) | Index(std::uint16_t(m_next[2]));
       m_next += 3;
@@ -92,7 +100,7 @@ private:
 
 struct Compact_patches
 {
-  static constexpr std::int16_t escape = (std::numeric_limits<std::int16_t>::min)();
+  static constexpr std::int16_t escape = rank_escape;
   // About 1 MB of rows per block at K = 120.
   static constexpr std::size_t block_rows = 4096;
 
@@ -262,7 +270,7 @@ bool compute_compact_patches(const std::vector<Eigen::Vector3d>& points, const N
     for(Index c = 0; c < size; ++c)
     {
       const std::int64_t delta = std::int64_t(patches.rank[row[c]]) - base;
-      if(delta > (std::numeric_limits<std::int16_t>::max)() || delta <= Compact_patches::escape)
+      if(!is_stored_difference(delta))
       {
         d[c] = Compact_patches::escape;
         append_escaped_rank(patches.rank[row[c]], previous, escaped);
