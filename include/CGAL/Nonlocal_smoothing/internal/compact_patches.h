@@ -44,11 +44,7 @@ namespace internal {
 // The rows are stored by rank, in blocks of `block_rows` consecutive ranks: the last stage that
 // reads them (`for_each_point_releasing_rows()`) frees each block once it has been read, so that
 // its own output never coexists with all the rows.
-// The escaped members of a row, in the overflow array, by their ranks: a member whose rank is within
-// 16 bits of the previous escaped member's (the escaped members of a row mostly lie on one other
-// stretch of the curve) takes one value, the difference; the first member of the row and the
-// others take the escape value and the rank's two 16-bit halves. On fandisk at 1M points this is
-// about 2.3 bytes per escaped member instead of a 4-byte index.
+
 // The 16-bit value that marks a member stored elsewhere (in the overflow array, or there as two halves).
 constexpr std::int16_t rank_escape = (std::numeric_limits<std::int16_t>::min)();
 
@@ -58,6 +54,11 @@ inline bool is_stored_difference(std::int64_t delta)
   return delta > rank_escape && delta <= (std::numeric_limits<std::int16_t>::max)();
 }
 
+// The escaped members of a row, in the overflow array, by their ranks: a member whose rank is within
+// 16 bits of the previous escaped member's (the escaped members of a row mostly lie on one other
+// stretch of the curve) takes one value, the difference; the first member of the row and the
+// others take the escape value and the rank's two 16-bit halves. On fandisk at 1M points this is
+// about 2.3 bytes per escaped member instead of a 4-byte index.
 inline void append_escaped_rank(Index rank, const Index* previous, std::vector<std::int16_t>& out)
 {
   static_assert(sizeof(Index) == 4, "a rank is stored as two 16-bit halves");
