@@ -1,10 +1,10 @@
-// Stage 3: the KD-tree fuzzy-sphere search in descriptor space returns exactly the brute-force
-// set {j : |v_i - v_j| < theta}, and the cap keeps the nearest ones, also when tens of thousands of
-// descriptors are identical (which a KD-tree over the patches themselves cannot split: it recursed
-// once per copy and overflowed the stack). With NONLOCAL_SANITIZER_RUN set (the sanitizer job),
-// 50k copies instead of 200k: still far deeper than a tree over the patches could go on the 1 MB
-// stack the search runs on. Queries served in blocks (one range query per block of search
-// positions, filtered per query) return the direct queries' positions in the same order.
+// Stage 3: the grid search in descriptor space returns exactly the brute-force set
+// {j : |v_i - v_j| < theta}, in increasing search position, and the cap keeps the nearest ones, also
+// when tens of thousands of descriptors are identical (which a KD-tree over the patches could not
+// split: it recursed once per copy and overflowed the stack; the grid must not recurse either). With
+// NONLOCAL_SANITIZER_RUN set (the sanitizer job), 50k copies instead of 200k, on the 1 MB stack
+// the search runs on. Queries in any order, with one scratch buffer shared by two searches, return
+// the same positions; descriptors spread far apart, non-finite ones and the strict threshold too.
 #include <CGAL/Nonlocal_smoothing/internal/similar_patch_search.h>
 #include "test_support.h"
 
@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <random>
 #include <functional>
+#include <limits>
 #include <thread>
 #if defined(__unix__) || defined(__APPLE__)
 #include <pthread.h>
@@ -93,14 +94,6 @@ static void check_identical_descriptors()
     NL_CHECK(search.size() == v.size());
     for(std::size_t i = 0; i < v.size(); ++i)
       NL_CHECK(search.index_of(search.position_of(NL::Index(i))) == i);
-    // Identical descriptors get consecutive search positions.
-    std::vector<NL::Index> copy_positions;
-    for(std::size_t i = 0; i < v.size(); ++i)
-      if(v[i] == repeated)
-        copy_positions.push_back(search.position_of(NL::Index(i)));
-    std::sort(copy_positions.begin(), copy_positions.end());
-    NL_CHECK(copy_positions.size() == copies);
-    NL_CHECK(copy_positions.back() - copy_positions.front() + 1 == copies);
 
     std::vector<NL::Index> found;
     Search::Scratch scratch;
@@ -108,7 +101,7 @@ static void check_identical_descriptors()
     {
       const std::vector<NL::Index> expected = brute_force(v, i, theta);
       search.find(i, 0, found, scratch);
-      NL_CHECK(std::is_sorted(found.begin(), found.end())); // leaves are reported in storage order
+      NL_CHECK(std::is_sorted(found.begin(), found.end())); // intervals are scanned in increasing order
       std::vector<NL::Index> indices;
       for(NL::Index p : found)
         indices.push_back(search.index_of(p));
@@ -191,40 +184,80 @@ int main()
       NL_CHECK(search.index_of(search.position_of(NL::Index(i))) == i);
   }
 
-  // Queries in blocks: the same positions in the same (leaf) order for every block size, whatever
-  // the order of the queries, also with two searches sharing one scratch buffer (a stale block must
-  // not be read) and descriptors spread beyond half of theta from their block's centre.
+  // Queries in any order: the same positions, in increasing order, also with two searches sharing
+  // one scratch buffer (stale intervals must not be read) and descriptors spread over 60 times
+  // theta, with one far outlier that stretches the grid's extent.
   {
     std::vector<Search::Descriptor> spread = v;
     for(std::size_t i = 0; i < spread.size(); i += 5)
       spread[i] = {{ 3. * u(rng), 3. * u(rng), 3. * u(rng) }};
+    spread[7] = {{ 1e6, -1e6, 0.5 }};
     for(double theta : { 0.05, 0.2 })
     {
-      const Search direct(spread, theta, 1);
+      const Search search(spread, theta), other(v, theta);
       std::vector<std::vector<NL::Index> > expected(spread.size());
       Search::Scratch scratch;
       for(std::size_t i = 0; i < spread.size(); ++i)
       {
-        direct.find(i, 0, expected[i], scratch);
+        search.find(i, 0, expected[i], scratch);
         std::vector<NL::Index> indices;
         for(NL::Index p : expected[i])
-          indices.push_back(direct.index_of(p));
+          indices.push_back(search.index_of(p));
         std::sort(indices.begin(), indices.end());
         NL_CHECK(indices == brute_force(spread, i, theta));
         NL_CHECK(std::is_sorted(expected[i].begin(), expected[i].end()));
       }
-      for(unsigned int block : { 7u, 32u, 200u, 5000u })
+      std::vector<NL::Index> found, unused;
+      for(std::size_t step = 0; step < spread.size(); ++step)
       {
-        const Search blocked(spread, theta, block), other(v, theta, block);
-        std::vector<NL::Index> found, unused;
-        for(std::size_t step = 0; step < spread.size(); ++step)
-        {
-          const std::size_t i = (step * 613) % spread.size(); // 613 is prime to the size: a permutation
-          blocked.find(i, 0, found, scratch);
-          NL_CHECK(found == expected[i]);
-          other.find(i, 0, unused, scratch);
-        }
+        const std::size_t i = (step * 613) % spread.size(); // 613 is prime to the size: a permutation
+        search.find(i, 0, found, scratch);
+        NL_CHECK(found == expected[i]);
+        other.find(i, 0, unused, scratch);
       }
+    }
+  }
+
+  // A theta so small against the extent that the grid needs more than 2^21 cells per axis: the
+  // cells grow, the sets stay exact.
+  {
+    std::vector<Search::Descriptor> wide = v;
+    wide[0] = {{ 1e3, 0., 0. }};
+    const double theta = 1e-4;
+    const Search search(wide, theta);
+    std::vector<NL::Index> found;
+    Search::Scratch scratch;
+    for(std::size_t i = 0; i < wide.size(); i += 7)
+    {
+      search.find(i, 0, found, scratch);
+      std::vector<NL::Index> indices;
+      for(NL::Index p : found)
+        indices.push_back(search.index_of(p));
+      std::sort(indices.begin(), indices.end());
+      NL_CHECK(indices == brute_force(wide, i, theta));
+    }
+  }
+
+  // Non-finite descriptors are similar to nothing, not even to themselves, and hide no other patch.
+  {
+    std::vector<Search::Descriptor> odd = v;
+    odd[3][1] = std::numeric_limits<double>::quiet_NaN();
+    odd[4][0] = std::numeric_limits<double>::infinity();
+    const Search search(odd, 0.2);
+    std::vector<NL::Index> found;
+    Search::Scratch scratch;
+    search.find(3, 0, found, scratch);
+    NL_CHECK(found.empty());
+    search.find(4, 0, found, scratch);
+    NL_CHECK(found.empty());
+    for(std::size_t i = 5; i < odd.size(); i += 11)
+    {
+      search.find(i, 0, found, scratch);
+      std::vector<NL::Index> indices;
+      for(NL::Index p : found)
+        indices.push_back(search.index_of(p));
+      std::sort(indices.begin(), indices.end());
+      NL_CHECK(indices == brute_force(odd, i, 0.2));
     }
   }
 
@@ -254,6 +287,28 @@ int main()
       farthest = (std::max)(farthest, NL::squared_descriptor_distance(v[i], v[search.index_of(p)]));
     if(all.size() > cap)
       NL_CHECK(farthest <= all[cap].first); // nothing closer was left out
+    // Exactly the brute-force choice: by distance, the query first among equals, then by position.
+    std::vector<std::pair<std::pair<double, int>, NL::Index> > ranked;
+    for(NL::Index j : brute_force(v, i, theta))
+      ranked.push_back({ { NL::squared_descriptor_distance(v[i], v[j]), j == i ? 0 : 1 }, search.position_of(j) });
+    std::sort(ranked.begin(), ranked.end());
+    std::vector<NL::Index> chosen;
+    for(std::size_t c = 0; c < (std::min)(cap, ranked.size()); ++c)
+      chosen.push_back(ranked[c].second);
+    std::sort(chosen.begin(), chosen.end());
+    NL_CHECK(found == chosen);
+  }
+
+  // Ties at the cap (v[10] and v[11] are identical): the query itself is kept first.
+  {
+    std::vector<Search::Descriptor> ties(30, v[10]);
+    const Search tied(ties, 0.2);
+    for(std::size_t i : { std::size_t(0), std::size_t(17), std::size_t(29) })
+    {
+      tied.find(i, 3, found, scratch);
+      NL_CHECK(found.size() == 3);
+      NL_CHECK(std::count(found.begin(), found.end(), tied.position_of(NL::Index(i))) == 1);
+    }
   }
 
   check_identical_descriptors();

@@ -19,7 +19,7 @@ struct Stage_times
   double neighbors = 0;     ///< k-nearest-neighbour patches
   double descriptors = 0;   ///< RPCA and singular values (0 when a search is reused)
   double frames = 0;        ///< canonical frames and octant sub-patch PCA
-  double search_index = 0;  ///< building the descriptor-space KD-tree
+  double search_index = 0;  ///< building the descriptor-space grid
   double update = 0;        ///< similar-patch queries, flip choices and averaging
   double total() const { return neighbors + descriptors + frames + search_index + update; }
 };

@@ -61,7 +61,6 @@ bool paper_pipeline(std::vector<Eigen::Vector3d>& positions, const Paper_setting
   const std::size_t n = positions.size();
   auto advance = [&progress]() { return progress.advance(); };
 
-  std::vector<Rpca_descriptor> descriptors; // the search refers to them: they live as long as it
   std::unique_ptr<Similar_patch_search<3> > search;
   std::vector<Eigen::Vector3d> updated(n);
   std::vector<std::size_t> similar_count(n);
@@ -75,7 +74,7 @@ bool paper_pipeline(std::vector<Eigen::Vector3d>& positions, const Paper_setting
     if(!search || settings.scheme == Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES)
     {
       search.reset();
-      descriptors = compute_rpca_descriptors<ConcurrencyTag>(positions, patches, rpca, settings.principal_axes, advance);
+      const std::vector<Rpca_descriptor> descriptors = compute_rpca_descriptors<ConcurrencyTag>(positions, patches, rpca, settings.principal_axes, advance);
       is.times.descriptors = watch.lap();
       if(progress.stopped())
         return false;
