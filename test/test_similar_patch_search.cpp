@@ -21,14 +21,14 @@
 namespace NL = CGAL::Nonlocal_smoothing::internal;
 typedef NL::Similar_patch_search<3> Search;
 
+// Every j with |v_i - v_j|^2 < theta^2, the search's strict test, by a scan of all pairs.
 static std::vector<NL::Index> brute_force(const std::vector<Search::Descriptor>& v, std::size_t i, double theta)
 {
   std::vector<NL::Index> out;
   for(std::size_t j = 0; j < v.size(); ++j)
   {
-    const double d = std::sqrt((v[i][0] - v[j][0]) * (v[i][0] - v[j][0]) + (v[i][1] - v[j][1]) * (v[i][1] - v[j][1]) +
-                               (v[i][2] - v[j][2]) * (v[i][2] - v[j][2]));
-    if(d < theta)
+    const double dx = v[i][0] - v[j][0], dy = v[i][1] - v[j][1], dz = v[i][2] - v[j][2];
+    if(dx * dx + dy * dy + dz * dz < theta * theta)
       out.push_back(NL::Index(j));
   }
   return out;
@@ -235,6 +235,33 @@ int main()
         indices.push_back(search.index_of(p));
       std::sort(indices.begin(), indices.end());
       NL_CHECK(indices == brute_force(wide, i, theta));
+    }
+  }
+
+  // A lattice of spacing theta / 2: distances of exactly theta (excluded) and just below it, and
+  // descriptors on (or a hair off) the cell boundaries, where a trimmed column must still be scanned.
+  {
+    std::vector<Search::Descriptor> lattice;
+    const double theta = 0.2;
+    for(int a = 0; a < 9; ++a)
+      for(int b = 0; b < 9; ++b)
+        for(int c = 0; c < 9; ++c)
+        {
+          lattice.push_back({{ 0.1 * a, 0.1 * b, 0.1 * c }});
+          lattice.push_back({{ 0.1 * a * (1. + 1e-12), 0.1 * b - 1e-13, std::nextafter(0.1 * c, 1.) }});
+        }
+    const Search search(lattice, theta);
+    std::vector<NL::Index> found;
+    Search::Scratch scratch;
+    for(std::size_t i = 0; i < lattice.size(); ++i)
+    {
+      search.find(i, 0, found, scratch);
+      NL_CHECK(std::is_sorted(found.begin(), found.end()));
+      std::vector<NL::Index> indices;
+      for(NL::Index p : found)
+        indices.push_back(search.index_of(p));
+      std::sort(indices.begin(), indices.end());
+      NL_CHECK(indices == brute_force(lattice, i, theta));
     }
   }
 

@@ -4,6 +4,8 @@
 #ifndef CGAL_EIGEN_RPCA_TRAITS_H
 #define CGAL_EIGEN_RPCA_TRAITS_H
 
+#include <CGAL/Nonlocal_smoothing/internal/gram_matrix.h>
+
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
@@ -138,8 +140,7 @@ public:
 private:
   static Eigen::Matrix3d gram(const Matrix& x)
   {
-    Eigen::Matrix3d g = x * x.transpose();
-    return 0.5 * (g + g.transpose());
+    return Nonlocal_smoothing::internal::gram_matrix(x);
   }
 
   static double largest_singular_value(const Matrix& x)
@@ -165,7 +166,7 @@ private:
     }
     const Eigen::Matrix3d& u = es.eigenvectors();
     const Eigen::Matrix3d p = u * shrink.asDiagonal() * u.transpose();
-    out.noalias() = p * x;
+    out.noalias() = p.lazyProduct(x); // a 3 x 3 factor: the coefficient-based product is the cheaper one
   }
 
   double m_lambda;

@@ -4,6 +4,7 @@
 #ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_CANONICAL_ALIGNMENT_H
 #define CGAL_NONLOCAL_SMOOTHING_INTERNAL_CANONICAL_ALIGNMENT_H
 
+#include <CGAL/Nonlocal_smoothing/internal/gram_matrix.h>
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
 #include <CGAL/for_each.h>
 
@@ -94,7 +95,7 @@ inline const double* octant_weights(unsigned char mask)
 // clear skew falls back to "largest component positive", which is at least deterministic.
 inline Eigen::Matrix3d signed_eigenframe(const Eigen::Matrix<double, 3, Eigen::Dynamic>& centred)
 {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(centred * centred.transpose());
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(gram_matrix(centred));
   Eigen::Matrix3d frame;
   for(int r = 0; r < 3; ++r)
   {
@@ -122,7 +123,7 @@ inline Canonical_patch make_canonical_patch(const Eigen::Vector3d& mean,
   Canonical_patch cp;
   cp.mean = mean;
   cp.frame = signed_eigenframe(centred);
-  const Eigen::Matrix<double, 3, Eigen::Dynamic> canonical = cp.frame * centred;
+  const Eigen::Matrix<double, 3, Eigen::Dynamic> canonical = cp.frame.lazyProduct(centred);
   cp.centre = canonical.col(0);
 
   int count[8] = {};

@@ -35,7 +35,7 @@ compute_rpca_descriptors(const std::vector<Eigen::Vector3d>& points, const Patch
     typename RpcaTraits::Matrix centred;
     centred_patch(points, patches, i, centred);
     if(principal_axes)
-      centred = signed_eigenframe(centred) * centred;
+      centred = signed_eigenframe(centred).lazyProduct(centred).eval(); // eval: the product reads centred
     const auto values = rpca.decompose(centred).singular_values;
     descriptors[i] = {{ double(values[0]), double(values[1]), double(values[2]) }};
     return true;

@@ -56,25 +56,36 @@ class Similar_patch_search
 {
   static_assert(D >= 1 && D <= 3, "cell keys hold up to three 21-bit coordinates");
 
+  static constexpr unsigned int bits = 21;
+  static constexpr std::uint64_t cells_per_axis = std::uint64_t(1) << bits;
+  static constexpr std::uint64_t no_cell = std::numeric_limits<std::uint64_t>::max();
+  static constexpr int reach = 2; // cells on each side of the query's own
+  static constexpr int span = 2 * reach + 1;
+
 public:
   typedef std::array<double, D> Descriptor;
 
-  // Reusable per-thread buffers: the intervals of the last query's cell (tagged with the search that
-  // filled them: a fresh id per object, so that a new search never reads stale intervals).
+  // The cells of one column of the block around a cell: the column's coordinates on the first D - 1
+  // axes, and bound[k], the first search position at or after its cell `k - reach` along the last
+  // axis from the centre's (bound[span]: the end of its last cell).
+  struct Column
+  {
+    std::uint64_t cell[D > 1 ? D - 1 : 1];
+    Index bound[span + 1];
+  };
+
+  // Reusable per-thread buffers: the columns of the last query's cell (tagged with the search that
+  // filled them: a fresh id per object, so that a new search never reads stale columns).
   struct Scratch
   {
     std::uint64_t owner = 0;
     std::uint64_t cell = 0;
-    std::vector<std::pair<Index, Index> > intervals; // [first, last) search positions
+    std::vector<Column> columns;
+    std::vector<std::pair<Index, Index> > intervals; // [first, last) search positions of a query
     std::vector<std::pair<double, Index> > nearest;  // (squared distance, position), for the cap
   };
 
 private:
-  static constexpr unsigned int bits = 21;
-  static constexpr std::uint64_t cells_per_axis = std::uint64_t(1) << bits;
-  static constexpr std::uint64_t no_cell = std::numeric_limits<std::uint64_t>::max();
-  static constexpr int reach = 2;                 // cells on each side of the query's own
-  static constexpr int span = 2 * reach + 1;
   typedef std::array<std::uint64_t, D> Cell;
 
 public:
@@ -116,7 +127,8 @@ public:
     if(m_keys[self] == no_cell)
       return;
     if(scratch.owner != m_id || scratch.cell != m_keys[self])
-      fill_intervals(self, scratch);
+      fill_columns(self, scratch);
+    select_intervals(self, scratch);
     scan_intervals(self, scratch, out);
     if(cap > 0 && out.size() > cap)
       keep_nearest(self, cap, scratch, out);
@@ -147,6 +159,8 @@ private:
     if(extent / side > double(cells_per_axis - 2))
       side = extent / double(cells_per_axis - 2);
     m_cell_inverse = 1. / side; // 0 if the extent overflowed: one cell, scanned whole
+    m_theta_in_cells = m_theta * m_cell_inverse;
+    m_trim = m_cell_inverse > 0. && std::isfinite(m_cell_inverse) && std::isfinite(m_theta_in_cells);
   }
 
   static bool is_finite(const Descriptor& v)
@@ -197,44 +211,89 @@ private:
     return cell;
   }
 
-  // The non-empty intervals of search positions of the columns around the cell of position `self`,
-  // in increasing order: columns by their first D - 1 coordinates, each `span` cells along the last.
-  void fill_intervals(Index self, Scratch& scratch) const
+  // The non-empty columns of the block of cells around that of position `self`, in increasing order
+  // of their keys: by their first D - 1 coordinates, the first axis the most significant.
+  void fill_columns(Index self, Scratch& scratch) const
   {
     scratch.owner = m_id;
     scratch.cell = m_keys[self];
-    scratch.intervals.clear();
+    scratch.columns.clear();
     const Cell centre = cell_of_key(m_keys[self]);
-    int offset[D > 1 ? D - 1 : 1] = {};
-    std::size_t columns = 1;
+    std::size_t count = 1;
     for(std::size_t d = 0; d + 1 < D; ++d)
-      columns *= span;
-    for(std::size_t c = 0; c < columns; ++c)
+      count *= span;
+    for(std::size_t c = 0; c < count; ++c)
     {
       // Column c, its offsets read in base `span`, the first axis the most significant.
+      Column column;
+      std::uint64_t prefix = 0; // the key of the column's cell 0 along the last axis, shifted out
+      bool inside = true;
       std::size_t rest = c;
       for(std::size_t d = D - 1; d-- > 0;)
       {
-        offset[d] = int(rest % span) - reach;
+        const std::int64_t x = std::int64_t(centre[d]) + std::int64_t(rest % span) - reach;
         rest /= span;
-      }
-      Cell low, high;
-      bool inside = true;
-      for(std::size_t d = 0; d + 1 < D; ++d)
-      {
-        const std::int64_t x = std::int64_t(centre[d]) + offset[d];
         inside = inside && x >= 0 && x < std::int64_t(cells_per_axis);
-        low[d] = high[d] = std::uint64_t(x);
+        column.cell[d] = std::uint64_t(x);
       }
       if(!inside)
         continue;
-      const std::uint64_t last_axis = centre[D - 1];
-      low[D - 1] = last_axis >= std::uint64_t(reach) ? last_axis - reach : 0;
-      high[D - 1] = (std::min)(last_axis + reach, cells_per_axis - 1);
-      const auto first = std::lower_bound(m_keys.begin(), m_keys.end(), key_of(low));
-      const auto last = std::upper_bound(first, m_keys.end(), key_of(high));
-      if(first != last)
-        scratch.intervals.emplace_back(Index(first - m_keys.begin()), Index(last - m_keys.begin()));
+      for(std::size_t d = 0; d + 1 < D; ++d)
+        prefix = (prefix << bits) | column.cell[d];
+      // Cell z of the column has the key (prefix << bits) + z; z = cells_per_axis is the next
+      // column's first cell, i.e. the end of this one.
+      for(int k = 0; k <= span; ++k)
+      {
+        const std::int64_t z = (std::min)((std::max)(std::int64_t(centre[D - 1]) - reach + k, std::int64_t(0)),
+                                          std::int64_t(cells_per_axis));
+        const std::uint64_t key = (prefix << bits) + std::uint64_t(z);
+        column.bound[k] = Index(std::lower_bound(m_keys.begin(), m_keys.end(), key) - m_keys.begin());
+      }
+      if(column.bound[0] != column.bound[span])
+        scratch.columns.push_back(column);
+    }
+  }
+
+  // The intervals of the columns that can hold a patch within theta of position `self`, in
+  // increasing order. In cell units (u: a descriptor's coordinate minus the low corner, times the
+  // inverse side, as the cells are computed, within 1e-9 of exact), a column whose gap to the query
+  // on the first D - 1 axes is g holds similar patches only within sqrt(theta^2 - |g|^2) of it along
+  // the last axis: only the cells there are scanned, and no column farther than theta. The margins
+  // (1e-6 of a cell, 1e-6 of theta^2) cover the rounding of the cells and of the strict test; the
+  // cells themselves depend on no margin, since the cell of a coordinate is monotone in it.
+  void select_intervals(Index self, Scratch& scratch) const
+  {
+    scratch.intervals.clear();
+    const Cell centre = cell_of_key(m_keys[self]);
+    double u[D];
+    for(std::size_t d = 0; d < D; ++d)
+      u[d] = (m_coordinates[d][self] - m_low[d]) * m_cell_inverse;
+    const double limit = m_theta_in_cells * m_theta_in_cells * (1. + 1e-6);
+    const std::int64_t first_cell = std::int64_t(centre[D - 1]) - reach;
+    for(const Column& column : scratch.columns)
+    {
+      int low = 0, high = span;
+      if(m_trim)
+      {
+        double squared_gap = 0.;
+        for(std::size_t d = 0; d + 1 < D; ++d)
+        {
+          const double x = double(column.cell[d]);
+          const double gap = column.cell[d] > centre[d] ? x - u[d] : column.cell[d] < centre[d] ? u[d] - (x + 1.) : 0.;
+          const double g = (std::max)(gap - 1e-6, 0.);
+          squared_gap += g * g;
+        }
+        if(squared_gap >= limit)
+          continue;
+        const double half = std::sqrt(limit - squared_gap) + 1e-6;
+        const double below = std::floor(u[D - 1] - half), above = std::floor(u[D - 1] + half);
+        low = int((std::max)(below - double(first_cell), 0.));
+        high = int((std::min)(above - double(first_cell) + 1., double(span)));
+        if(low >= high)
+          continue;
+      }
+      if(column.bound[low] != column.bound[high])
+        scratch.intervals.emplace_back(column.bound[low], column.bound[high]);
     }
   }
 
@@ -304,6 +363,8 @@ private:
   std::uint64_t m_id;
   Descriptor m_low;
   double m_cell_inverse = 0.;
+  double m_theta_in_cells = 0.;
+  bool m_trim = false; // whether the columns are trimmed to the query's ball (not in a single cell)
   std::vector<std::uint64_t> m_keys;                // search position -> cell key, increasing
   std::array<std::vector<double>, D> m_coordinates; // search position -> descriptor, per coordinate
   std::vector<Index> m_order;                       // search position -> patch index
