@@ -229,7 +229,7 @@ int main()
         // ... and their sigmas to the last bit.
         const NL::Canonical_patch* const two[2] = { &previous, &cb };
         float lanes[2][8], closests[2], alone[8];
-        NL::screening_flip_offsets_pair_avx2(ca, two, lanes, closests);
+        NL::screening_flip_offsets_avx2<2>(ca, two, lanes, closests);
         NL_CHECK(closests[0] == NL::screening_flip_offsets_avx2(ca, previous, alone) && closests[1] == closest);
         for(int f = 0; f < 8; ++f)
           NL_CHECK(lanes[0][f] == alone[f] && lanes[1][f] == portable[f]);

@@ -1,5 +1,6 @@
 // Stage 1: k-nearest-neighbour patches through CGAL's KD-tree equal a brute-force scan; the central
-// point comes first, also with duplicate points; the radius variant keeps to its ball; the leading
+// point comes first, also with duplicate points; the unordered patches of the block search (the
+// paper's variant) hold the same points; the radius variant keeps to its ball; the leading
 // points of a wider patch are the narrower patch. Distinct but degenerate clouds of 200k points
 // (a grid, a line, a line through every binade) keep the KD-tree shallow enough for a small stack.
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
@@ -110,6 +111,16 @@ static void degenerate_clouds()
   NL_CHECK(done);
 }
 
+// A 5-fold duplicated cloud of 50 points.
+static std::vector<Eigen::Vector3d> dup_cloud()
+{
+  std::vector<Eigen::Vector3d> dup;
+  for(const auto& p : random_cube_points(50, 2))
+    for(int c = 0; c < 5; ++c)
+      dup.push_back(p);
+  return dup;
+}
+
 int main()
 {
   const std::vector<Eigen::Vector3d> pts = random_cube_points(400, 1);
@@ -136,11 +147,36 @@ int main()
   const NL::Patches par = NL::compute_patches<CGAL::Parallel_if_available_tag>(pts, k, 0.);
   NL_CHECK(par.indices == patches.indices && par.sizes == patches.sizes);
 
+  // The unordered patches of the block search: the point first, then the same members (random
+  // points have no ties at the k-th distance), bitwise equal sequentially and in parallel; on a
+  // cloud of 3000 points, so that it has many blocks and some points are served on their own.
+  {
+    const std::vector<Eigen::Vector3d> cloud = random_cube_points(3000, 5);
+    const NL::Patches nearest = NL::compute_patches<CGAL::Sequential_tag>(cloud, 20, 0.);
+    const NL::Patches unordered = NL::compute_unordered_nearest_patches<CGAL::Sequential_tag>(cloud, 20);
+    const NL::Patches unordered_par = NL::compute_unordered_nearest_patches<CGAL::Parallel_if_available_tag>(cloud, 20);
+    NL_CHECK(unordered_par.indices == unordered.indices && unordered_par.sizes == unordered.sizes);
+    for(std::size_t i = 0; i < cloud.size(); ++i)
+    {
+      NL_CHECK(unordered.sizes[i] == 20 && unordered.begin(i)[0] == i);
+      NL_CHECK(sorted_patch(unordered, i) == sorted_patch(nearest, i));
+    }
+    // Fewer points than K: every point in every patch.
+    const std::vector<Eigen::Vector3d> few(cloud.begin(), cloud.begin() + 7);
+    const NL::Patches small = NL::compute_unordered_nearest_patches<CGAL::Sequential_tag>(few, 20);
+    for(std::size_t i = 0; i < few.size(); ++i)
+      NL_CHECK(small.sizes[i] == 7 && small.begin(i)[0] == i && sorted_patch(small, i).size() == 7);
+    // Duplicates: every point heads its own patch, once.
+    const NL::Patches dup_unordered = NL::compute_unordered_nearest_patches<CGAL::Sequential_tag>(dup_cloud(), 8);
+    for(std::size_t i = 0; i < dup_unordered.size(); ++i)
+    {
+      NL_CHECK(dup_unordered.begin(i)[0] == i);
+      NL_CHECK(std::count(dup_unordered.begin(i), dup_unordered.end(i), NL::Index(i)) == 1);
+    }
+  }
+
   // Duplicates: every point of a 5-fold duplicated cloud still heads its own patch.
-  std::vector<Eigen::Vector3d> dup;
-  for(const auto& p : random_cube_points(50, 2))
-    for(int c = 0; c < 5; ++c)
-      dup.push_back(p);
+  const std::vector<Eigen::Vector3d> dup = dup_cloud();
   const NL::Patches dp = NL::compute_patches<CGAL::Sequential_tag>(dup, 8, 0.);
   for(std::size_t i = 0; i < dup.size(); ++i)
   {

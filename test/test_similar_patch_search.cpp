@@ -34,6 +34,19 @@ static std::vector<NL::Index> brute_force(const std::vector<Search::Descriptor>&
   return out;
 }
 
+// The patches `search` finds similar to patch i, as sorted indices; their positions must increase.
+static std::vector<NL::Index> similar_indices(const Search& search, std::size_t i, Search::Scratch& scratch)
+{
+  std::vector<NL::Index> found;
+  search.find(i, 0, found, scratch);
+  NL_CHECK(std::is_sorted(found.begin(), found.end()));
+  std::vector<NL::Index> indices;
+  for(NL::Index p : found)
+    indices.push_back(search.index_of(p));
+  std::sort(indices.begin(), indices.end());
+  return indices;
+}
+
 // Runs `f` on a thread with a 1 MB stack, smaller than a TBB worker's (4 MB on 64-bit): a search
 // whose recursion grows with the number of identical descriptors overflows it, one whose depth is
 // logarithmic does not.
@@ -167,15 +180,10 @@ int main()
   for(double theta : { 0.02, 0.05, 0.2 })
   {
     const Search search(v, theta);
-    std::vector<NL::Index> found;
     Search::Scratch scratch;
     for(std::size_t i = 0; i < v.size(); ++i)
     {
-      search.find(i, 0, found, scratch);
-      std::vector<NL::Index> indices;
-      for(NL::Index p : found)
-        indices.push_back(search.index_of(p));
-      std::sort(indices.begin(), indices.end());
+      const std::vector<NL::Index> indices = similar_indices(search, i, scratch);
       NL_CHECK(indices == brute_force(v, i, theta));
       NL_CHECK(std::count(indices.begin(), indices.end(), NL::Index(i)) == 1);
     }
@@ -225,17 +233,9 @@ int main()
     wide[0] = {{ 1e3, 0., 0. }};
     const double theta = 1e-4;
     const Search search(wide, theta);
-    std::vector<NL::Index> found;
     Search::Scratch scratch;
     for(std::size_t i = 0; i < wide.size(); i += 7)
-    {
-      search.find(i, 0, found, scratch);
-      std::vector<NL::Index> indices;
-      for(NL::Index p : found)
-        indices.push_back(search.index_of(p));
-      std::sort(indices.begin(), indices.end());
-      NL_CHECK(indices == brute_force(wide, i, theta));
-    }
+      NL_CHECK(similar_indices(search, i, scratch) == brute_force(wide, i, theta));
   }
 
   // A lattice of spacing theta / 2: distances of exactly theta (excluded) and just below it, and
@@ -251,18 +251,9 @@ int main()
           lattice.push_back({{ 0.1 * a * (1. + 1e-12), 0.1 * b - 1e-13, std::nextafter(0.1 * c, 1.) }});
         }
     const Search search(lattice, theta);
-    std::vector<NL::Index> found;
     Search::Scratch scratch;
     for(std::size_t i = 0; i < lattice.size(); ++i)
-    {
-      search.find(i, 0, found, scratch);
-      NL_CHECK(std::is_sorted(found.begin(), found.end()));
-      std::vector<NL::Index> indices;
-      for(NL::Index p : found)
-        indices.push_back(search.index_of(p));
-      std::sort(indices.begin(), indices.end());
-      NL_CHECK(indices == brute_force(lattice, i, theta));
-    }
+      NL_CHECK(similar_indices(search, i, scratch) == brute_force(lattice, i, theta));
   }
 
   // Non-finite descriptors are similar to nothing, not even to themselves, and hide no other patch.
@@ -278,14 +269,7 @@ int main()
     search.find(4, 0, found, scratch);
     NL_CHECK(found.empty());
     for(std::size_t i = 5; i < odd.size(); i += 11)
-    {
-      search.find(i, 0, found, scratch);
-      std::vector<NL::Index> indices;
-      for(NL::Index p : found)
-        indices.push_back(search.index_of(p));
-      std::sort(indices.begin(), indices.end());
-      NL_CHECK(indices == brute_force(odd, i, 0.2));
-    }
+      NL_CHECK(similar_indices(search, i, scratch) == brute_force(odd, i, 0.2));
   }
 
   // Strictness: a descriptor at distance exactly theta is not similar.

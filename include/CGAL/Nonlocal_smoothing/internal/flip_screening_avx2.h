@@ -6,6 +6,8 @@
 
 #include <CGAL/Nonlocal_smoothing/internal/canonical_alignment.h>
 
+#include <algorithm>
+
 // The float screening of best_flip in 8-lane AVX2 registers: one register holds the 8 candidate
 // octants, so a pair takes half the instructions of the SSE form, which was 40% of the paper
 // variant's time. Compiled as functions with the GCC / Clang `target("avx2")` attribute, whatever
@@ -91,32 +93,33 @@ __attribute__((target("avx2"))) inline void screening_sigmas_avx2(const Canonica
   }
 }
 
-// screening_flip_offsets() in AVX2 (for the tests: the same sigma and the same return value).
+// screening_flip_offsets() in AVX2 for N candidates at once (for the tests: for each candidate the
+// sigma and the return value of screening_flip_offsets()).
+template <int N>
+__attribute__((target("avx2"))) inline void screening_flip_offsets_avx2(const Canonical_patch& query,
+                                                                         const Canonical_patch* const candidates[N],
+                                                                         float sigma[N][8], float closest[N])
+{
+  __m256 s[N];
+  float widest[N];
+  screening_sigmas_avx2<N>(query, candidates, s, widest);
+  for(int c = 0; c < N; ++c)
+  {
+    _mm256_storeu_ps(sigma[c], s[c]);
+    closest[c] = 2.f - 2.f * widest[c];
+  }
+}
+
+// The same for one candidate, with screening_flip_offsets()'s signature.
 __attribute__((target("avx2"))) inline float screening_flip_offsets_avx2(const Canonical_patch& query,
                                                                           const Canonical_patch& candidate,
                                                                           float sigma[8])
 {
   const Canonical_patch* const candidates[1] = { &candidate };
-  __m256 s[1];
-  float widest[1];
-  screening_sigmas_avx2<1>(query, candidates, s, widest);
-  _mm256_storeu_ps(sigma, s[0]);
-  return 2.f - 2.f * widest[0];
-}
-
-// The same for two candidates screened at once (for the tests: each as screened alone).
-__attribute__((target("avx2"))) inline void screening_flip_offsets_pair_avx2(const Canonical_patch& query,
-                                                                              const Canonical_patch* const candidates[2],
-                                                                              float sigma[2][8], float closest[2])
-{
-  __m256 s[2];
-  float widest[2];
-  screening_sigmas_avx2<2>(query, candidates, s, widest);
-  for(int c = 0; c < 2; ++c)
-  {
-    _mm256_storeu_ps(sigma[c], s[c]);
-    closest[c] = 2.f - 2.f * widest[c];
-  }
+  float one[1][8], closest[1];
+  screening_flip_offsets_avx2<1>(query, candidates, one, closest);
+  std::copy(one[0], one[0] + 8, sigma);
+  return closest[0];
 }
 
 // screened_flips() of a screening sigma and its largest valid |a.b|: the same mask.

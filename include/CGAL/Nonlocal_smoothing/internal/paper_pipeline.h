@@ -68,7 +68,8 @@ bool paper_pipeline(std::vector<Eigen::Vector3d>& positions, const Paper_setting
   {
     CGAL::Nonlocal_smoothing::Iteration_statistics is;
     Stopwatch watch;
-    const Patches patches = compute_patches<ConcurrencyTag>(positions, settings.k, settings.radius);
+    const Patches patches = settings.radius > 0. ? compute_patches<ConcurrencyTag>(positions, settings.k, settings.radius)
+                                                 : compute_unordered_nearest_patches<ConcurrencyTag>(positions, settings.k);
     is.times.neighbors = watch.lap();
 
     if(!search || settings.scheme == Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES)

@@ -4,6 +4,7 @@
 #ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_PATCHES_H
 #define CGAL_NONLOCAL_SMOOTHING_INTERNAL_PATCHES_H
 
+#include <CGAL/Nonlocal_smoothing/internal/block_nearest_search.h>
 #include <CGAL/Nonlocal_smoothing/internal/indices.h>
 #include <CGAL/Nonlocal_smoothing/internal/neighbor_index.h>
 #include <CGAL/Nonlocal_smoothing/internal/point_loop.h>
@@ -84,6 +85,36 @@ Patches compute_patches(const std::vector<Eigen::Vector3d>& points, unsigned int
   Patches patches;
   No_progress always;
   compute_patches<ConcurrencyTag>(index, k, radius, always, patches);
+  return patches;
+}
+
+// The k-nearest patches of every point (radius 0) for a reader that takes each patch as a set:
+// the point first, then its k - 1 nearest others in the order `Block_nearest_search` finds them, not
+// by distance (the paper's variant: its descriptors, frames and octants do not depend on the order
+// of a patch but for rounding). The same members as compute_patches() but for ties at the k-th
+// distance, found per block of the spatial order instead of by a KD-tree query and a sort per
+// point (0.21-0.23 s against 0.35-0.39 s for K = 100 at 50k points, two threads).
+template <typename ConcurrencyTag>
+Patches compute_unordered_nearest_patches(const std::vector<Eigen::Vector3d>& points, unsigned int k)
+{
+  const Neighbor_index index(points);
+  const std::size_t n = points.size();
+  Patches patches;
+  patches.stride = k;
+  patches.indices.assign(n * k, 0);
+  patches.sizes.assign(n, 0);
+  patches.visit_order = index.spatial_order();
+  const Block_nearest_search search(index, patches.visit_order, k);
+  No_progress always;
+  for_each_point<ConcurrencyTag>(n, always, [&](Index rank)
+  {
+    const Index i = search.point_at(rank);
+    const Block_nearest_search::Neighbors others = search.others(rank);
+    Index* row = patches.indices.data() + std::size_t(i) * k;
+    row[0] = i;
+    std::copy(others.points.begin(), others.points.end(), row + 1);
+    patches.sizes[i] = Index(1 + others.points.size());
+  });
   return patches;
 }
 
