@@ -1,12 +1,13 @@
 // The normal-height update against a brute-force evaluation of its formula, and its invariants:
 // points on an exact quadric do not move, flipping a normal does not change the result, the own
-// patch is excluded from the peers, the shrinkage drops insignificant corrections, and the sheet
-// weights discount peers off the point's fitted sheet.
+// patch is excluded from the peers, the shrinkage drops insignificant corrections, the sheet
+// weights discount peers off the point's fitted sheet, and the weights of sheet-following fits.
 #include <CGAL/Nonlocal_smoothing/internal/normal_height_update.h>
 
 #include "test_support.h"
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace NL = CGAL::Nonlocal_smoothing::internal;
@@ -137,6 +138,38 @@ int main()
                                                                 patch.data(), patch.data() + 2, frames, fits, desc, q, scratch);
     const Eigen::Vector3d local = p[0] + (a[0] - c[0]) * frames[0].normal;
     NL_CHECK((s.position - local).norm() < 1e-6);
+  }
+
+  // The weights with sheet-following fits: bandwidth 0.25, shrinkage 0.08 K within [1, 4]; the
+  // update's other parameters are left as they were.
+  {
+    const NL::Sheet_update_rule rule;
+    for(const auto& [k, shrinkage] : std::vector<std::pair<unsigned int, double>>{
+          {6u, 1.}, {12u, 1.}, {22u, 1.76}, {40u, 3.2}, {50u, 4.}, {120u, 4.}})
+    {
+      NL::Normal_height_parameters q = par;
+      q.sheet_tau = 0.7;
+      rule.apply(k, q);
+      NL_CHECK(q.bandwidth == 0.25);
+      NL_CHECK_NEAR(q.shrinkage, shrinkage, 1e-15);
+      NL_CHECK(q.residual_spread == par.residual_spread && q.damping == par.damping && q.sheet_tau == 0.7);
+    }
+    // Narrower weights: the peer most like the point (j = 2) counts more against the others.
+    NL::Normal_height_parameters narrow = par;
+    rule.apply(50u, narrow);
+    narrow.shrinkage = 0.;
+    NL::Normal_height_parameters wide = narrow;
+    wide.bandwidth = 1.;
+    const auto moved = [&](const NL::Normal_height_parameters& q)
+    {
+      return NL::normal_height_update(0, p, window.data(), window.data() + 5, patch.data(), patch.data() + 2,
+                                      frames, fits, desc, q, scratch);
+    };
+    const NL::Normal_height_result n = moved(narrow), w = moved(wide);
+    NL_CHECK(n.effective_peers < w.effective_peers);
+    // Unshrunk, the point moves to a + the weighted mean residual, and peer 2's residual (-0.4) is the
+    // lowest: the narrower weights move it lower.
+    NL_CHECK((n.position - p[0]).dot(frames[0].normal) < (w.position - p[0]).dot(frames[0].normal));
   }
   return nonlocal_test_result();
 }

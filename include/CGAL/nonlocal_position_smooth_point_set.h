@@ -327,7 +327,9 @@ nonlocal_position_smooth_point_set(PointRange& points,
   else
   {
     improved.k = k;
-    if(!sheet_fits)
+    if(sheet_fits)
+      NL::Sheet_update_rule().apply(k, improved.update);
+    else
       improved.sheet.tau_in_sigmas = 0.;
     stats.sheet_following_fits = sheet_fits;
     improved.radius = frame.to_normalized_length(radius);
