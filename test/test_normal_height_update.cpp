@@ -7,7 +7,7 @@
 #include "test_support.h"
 
 #include <cmath>
-#include <utility>
+#include <tuple>
 #include <vector>
 
 namespace NL = CGAL::Nonlocal_smoothing::internal;
@@ -140,17 +140,19 @@ int main()
     NL_CHECK((s.position - local).norm() < 1e-6);
   }
 
-  // The weights with sheet-following fits: bandwidth 0.25, shrinkage 0.08 K within [1, 4]; the
-  // update's other parameters are left as they were.
+  // The weights with sheet-following fits: up to K = 50, bandwidth 0.25 and shrinkage 0.08 K within
+  // [1, 4]; larger patches keep the weights they had (here par's 0.5 and 2). The update's other
+  // parameters are left as they were.
   {
     const NL::Sheet_update_rule rule;
-    for(const auto& [k, shrinkage] : std::vector<std::pair<unsigned int, double>>{
-          {6u, 1.}, {12u, 1.}, {22u, 1.76}, {40u, 3.2}, {50u, 4.}, {120u, 4.}})
+    for(const auto& [k, bandwidth, shrinkage] : std::vector<std::tuple<unsigned int, double, double>>{
+          {6u, 0.25, 1.}, {12u, 0.25, 1.}, {22u, 0.25, 1.76}, {40u, 0.25, 3.2}, {50u, 0.25, 4.}, {51u, 0.5, 2.},
+          {120u, 0.5, 2.}})
     {
       NL::Normal_height_parameters q = par;
       q.sheet_tau = 0.7;
       rule.apply(k, q);
-      NL_CHECK(q.bandwidth == 0.25);
+      NL_CHECK(q.bandwidth == bandwidth);
       NL_CHECK_NEAR(q.shrinkage, shrinkage, 1e-15);
       NL_CHECK(q.residual_spread == par.residual_spread && q.damping == par.damping && q.sheet_tau == 0.7);
     }

@@ -47,23 +47,29 @@ struct Normal_height_parameters
 };
 
 // The update's weights where the fits follow each point's own sheet (noise below about two point
-// spacings, `Sheet_rule`), for patches of `k` points: descriptor weights four times narrower than
-// with plain fits (bandwidth 0.25) and a shrinkage that grows with the patch, 0.08 K within
-// [1, 4] (the plain fits' 4 from K = 50 on). K follows the noise-to-spacing ratio there
-// (`Scale_rule`), so where the noise is low against the spacing the peers are chosen more
-// selectively and their mean correction is kept more fully. Measured on the PU-Net training split
-// at 10k points (doc/design_notes.md, "The update's weights"): mean P2M -2.6% at 1% noise, -1.3% at
-// 2%, unchanged at 3%. With plain fits (noise above two spacings, the CGAL-mesh clouds at 1% and
-// 1.5%) the narrower weights cost up to 26% in CD, so there they stay at 1 and 4.
+// spacings, `Sheet_rule`), for patches of `k` points. K follows the noise-to-spacing ratio there
+// (K = 100 rho^2, `Scale_rule`), and patches of at most `narrow_up_to` = 50 points, where the noise
+// is below about 0.7 spacing, get descriptor weights four times narrower than with plain fits
+// (bandwidth 0.25) and a shrinkage that grows with the patch, 0.08 K within [1, 4]: the peers are
+// chosen more selectively and their mean correction is kept more fully. Larger patches keep the
+// plain fits' weights (bandwidth 1, shrinkage 4). Measured on the PU-Net training split
+// (doc/design_notes.md, "The update's weights"): at 10k points mean P2M -2.6% at 1% noise, -1.3%
+// at 2%, unchanged at 3%; at 50k points the narrow weights cost the clouds with K of 53-54 at 2%
+// up to 13% in P2M, hence the limit. With plain fits (noise above two spacings, the CGAL-mesh
+// clouds at 1% and 1.5%) the narrow weights cost up to 26% in CD.
 struct Sheet_update_rule
 {
+  unsigned int narrow_up_to = 50;
   double bandwidth = 0.25;
   double shrinkage_per_neighbor = 0.08;
   double min_shrinkage = 1.;
   double max_shrinkage = 4.;
 
+  // Leaves `param` as it is for larger patches.
   void apply(unsigned int k, Normal_height_parameters& param) const
   {
+    if(k > narrow_up_to)
+      return;
     param.bandwidth = bandwidth;
     param.shrinkage = (std::min)(max_shrinkage, (std::max)(min_shrinkage, shrinkage_per_neighbor * double(k)));
   }
