@@ -136,13 +136,13 @@ struct Compact_patches
   }
 
   // The stored values of row i (`stride` of them, the first `row_size(i)` used).
-  std::int16_t* encoded_row(std::size_t i)
-  {
-    return delta_blocks[rank[i] / block_rows].get() + (rank[i] % block_rows) * stride;
-  }
   const std::int16_t* encoded_row(std::size_t i) const
   {
     return delta_blocks[rank[i] / block_rows].get() + (rank[i] % block_rows) * stride;
+  }
+  std::int16_t* encoded_row(std::size_t i)
+  {
+    return const_cast<std::int16_t*>(static_cast<const Compact_patches&>(*this).encoded_row(i));
   }
 
   // Frees the rows (what the update does not need: `visit_order` and `reach` stay).

@@ -50,9 +50,10 @@ struct Normal_height_parameters
 // spacings, `Sheet_rule`), for patches of `k` points. K follows the noise-to-spacing ratio there
 // (K = 100 rho^2, `Scale_rule`), and patches of at most `narrow_up_to` = 50 points, where the noise
 // is below about 0.7 spacing, get descriptor weights four times narrower than with plain fits
-// (bandwidth 0.25) and a shrinkage that grows with the patch, 0.08 K within [1, 4]: the peers are
-// chosen more selectively and their mean correction is kept more fully. Larger patches keep the
-// plain fits' weights (bandwidth 1, shrinkage 4). Measured on the PU-Net training split
+// (bandwidth 0.25) and a shrinkage that grows with the patch, 0.08 K but at least 1 (within
+// [1, 4]: at K = 50 it reaches the plain fits' 4, where the rule stops): the peers are chosen more
+// selectively and their mean correction is kept more fully. Larger patches keep the plain fits'
+// weights (bandwidth 1, shrinkage 4). Measured on the PU-Net training split
 // (doc/design_notes.md, "The update's weights"): at 10k points mean P2M -2.6% at 1% noise, -1.3%
 // at 2%, unchanged at 3%; at 50k points the narrow weights cost the clouds with K of 53-54 at 2%
 // up to 13% in P2M, hence the limit. With plain fits (noise above two spacings, the CGAL-mesh
@@ -63,7 +64,6 @@ struct Sheet_update_rule
   double bandwidth = 0.25;
   double shrinkage_per_neighbor = 0.08;
   double min_shrinkage = 1.;
-  double max_shrinkage = 4.;
 
   // Leaves `param` as it is for larger patches.
   void apply(unsigned int k, Normal_height_parameters& param) const
@@ -71,7 +71,7 @@ struct Sheet_update_rule
     if(k > narrow_up_to)
       return;
     param.bandwidth = bandwidth;
-    param.shrinkage = (std::min)(max_shrinkage, (std::max)(min_shrinkage, shrinkage_per_neighbor * double(k)));
+    param.shrinkage = (std::max)(min_shrinkage, shrinkage_per_neighbor * double(k));
   }
 };
 

@@ -61,18 +61,25 @@ struct Patches
   }
 };
 
-// Patches of every point with K points each (the point and its K-1 nearest neighbours); with
-// `radius > 0`, as in `jet_smooth_point_set()`, the points within `radius` (see
-// `Neighbor_index::query()`). One unit of progress per point; returns false if `advance` stopped it.
-template <typename ConcurrencyTag, typename Advance>
-bool compute_patches(const Neighbor_index& index, unsigned int k, double radius, Advance& advance, Patches& patches)
+// Rows of stride k for every point of `index`, all empty, and the spatial visit order: what the
+// searches below fill.
+inline void prepare_patches(const Neighbor_index& index, unsigned int k, Patches& patches)
 {
   const std::size_t n = index.size();
   patches.stride = k;
   patches.indices.assign(n * k, 0);
   patches.sizes.assign(n, 0);
   patches.visit_order = index.spatial_order();
-  return for_each_point<ConcurrencyTag>(n, patches.visit_order, advance, [&](Index i)
+}
+
+// Patches of every point with K points each (the point and its K-1 nearest neighbours); with
+// `radius > 0`, as in `jet_smooth_point_set()`, the points within `radius` (see
+// `Neighbor_index::query()`). One unit of progress per point; returns false if `advance` stopped it.
+template <typename ConcurrencyTag, typename Advance>
+bool compute_patches(const Neighbor_index& index, unsigned int k, double radius, Advance& advance, Patches& patches)
+{
+  prepare_patches(index, k, patches);
+  return for_each_point<ConcurrencyTag>(index.size(), patches.visit_order, advance, [&](Index i)
   {
     patches.sizes[i] = index.query(i, k, radius, patches.indices.data() + std::size_t(i) * k);
   });
@@ -98,15 +105,11 @@ template <typename ConcurrencyTag>
 Patches compute_unordered_nearest_patches(const std::vector<Eigen::Vector3d>& points, unsigned int k)
 {
   const Neighbor_index index(points);
-  const std::size_t n = points.size();
   Patches patches;
-  patches.stride = k;
-  patches.indices.assign(n * k, 0);
-  patches.sizes.assign(n, 0);
-  patches.visit_order = index.spatial_order();
+  prepare_patches(index, k, patches);
   const Block_nearest_search search(index, patches.visit_order, k);
   No_progress always;
-  for_each_point<ConcurrencyTag>(n, always, [&](Index rank)
+  for_each_point<ConcurrencyTag>(points.size(), always, [&](Index rank)
   {
     const Index i = search.point_at(rank);
     const Block_nearest_search::Neighbors others = search.others(rank);

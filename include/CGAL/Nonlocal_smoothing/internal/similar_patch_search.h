@@ -80,6 +80,7 @@ public:
   {
     std::uint64_t owner = 0;
     std::uint64_t cell = 0;
+    std::array<std::uint64_t, D> centre{}; // the coordinates of that cell
     std::vector<Column> columns;
     std::vector<std::pair<Index, Index> > intervals; // [first, last) search positions of a query
     std::vector<std::pair<double, Index> > nearest;  // (squared distance, position), for the cap
@@ -171,10 +172,13 @@ private:
     return true;
   }
 
+  // Coordinate d of a descriptor in cell units from the low corner: its cell is the integer part.
+  double cell_units(double x, std::size_t d) const { return (x - m_low[d]) * m_cell_inverse; }
+
   // Clamped, so that an overflow (or 0 * inf) cannot make an out-of-range cell.
   std::uint64_t cell_coordinate(double x, std::size_t d) const
   {
-    const double u = (x - m_low[d]) * m_cell_inverse;
+    const double u = cell_units(x, d);
     if(!(u > 0.))
       return 0;
     if(u >= double(cells_per_axis - 1))
@@ -218,7 +222,8 @@ private:
     scratch.owner = m_id;
     scratch.cell = m_keys[self];
     scratch.columns.clear();
-    const Cell centre = cell_of_key(m_keys[self]);
+    scratch.centre = cell_of_key(m_keys[self]);
+    const Cell& centre = scratch.centre;
     std::size_t count = 1;
     for(std::size_t d = 0; d + 1 < D; ++d)
       count *= span;
@@ -226,7 +231,7 @@ private:
     {
       // Column c, its offsets read in base `span`, the first axis the most significant.
       Column column;
-      std::uint64_t prefix = 0; // the key of the column's cell 0 along the last axis, shifted out
+      Cell first{}; // the column's cell 0 along the last axis
       bool inside = true;
       std::size_t rest = c;
       for(std::size_t d = D - 1; d-- > 0;)
@@ -234,19 +239,18 @@ private:
         const std::int64_t x = std::int64_t(centre[d]) + std::int64_t(rest % span) - reach;
         rest /= span;
         inside = inside && x >= 0 && x < std::int64_t(cells_per_axis);
-        column.cell[d] = std::uint64_t(x);
+        column.cell[d] = first[d] = std::uint64_t(x);
       }
       if(!inside)
         continue;
-      for(std::size_t d = 0; d + 1 < D; ++d)
-        prefix = (prefix << bits) | column.cell[d];
-      // Cell z of the column has the key (prefix << bits) + z; z = cells_per_axis is the next
+      // Cell z of the column has the key key_of(first) + z; z = cells_per_axis is the next
       // column's first cell, i.e. the end of this one.
+      const std::uint64_t first_key = key_of(first);
       for(int k = 0; k <= span; ++k)
       {
         const std::int64_t z = (std::min)((std::max)(std::int64_t(centre[D - 1]) - reach + k, std::int64_t(0)),
                                           std::int64_t(cells_per_axis));
-        const std::uint64_t key = (prefix << bits) + std::uint64_t(z);
+        const std::uint64_t key = first_key + std::uint64_t(z);
         column.bound[k] = Index(std::lower_bound(m_keys.begin(), m_keys.end(), key) - m_keys.begin());
       }
       if(column.bound[0] != column.bound[span])
@@ -254,8 +258,8 @@ private:
     }
   }
 
-  // The intervals of the columns that can hold a patch within theta of position `self`, in
-  // increasing order. In cell units (u: a descriptor's coordinate minus the low corner, times the
+  // The intervals of the columns (those of `self`'s cell, in `scratch`) that can hold a patch within
+  // theta of position `self`, in increasing order. In cell units (u: a descriptor's coordinate minus the low corner, times the
   // inverse side, as the cells are computed, within 1e-9 of exact), a column whose gap to the query
   // on the first D - 1 axes is g holds similar patches only within sqrt(theta^2 - |g|^2) of it along
   // the last axis: only the cells there are scanned, and no column farther than theta. The margins
@@ -264,10 +268,10 @@ private:
   void select_intervals(Index self, Scratch& scratch) const
   {
     scratch.intervals.clear();
-    const Cell centre = cell_of_key(m_keys[self]);
+    const Cell& centre = scratch.centre;
     double u[D];
     for(std::size_t d = 0; d < D; ++d)
-      u[d] = (m_coordinates[d][self] - m_low[d]) * m_cell_inverse;
+      u[d] = cell_units(m_coordinates[d][self], d);
     const double limit = m_theta_in_cells * m_theta_in_cells * (1. + 1e-6);
     const std::int64_t first_cell = std::int64_t(centre[D - 1]) - reach;
     for(const Column& column : scratch.columns)
