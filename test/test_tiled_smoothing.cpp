@@ -101,9 +101,10 @@ void test_eight_tiles(const std::vector<Point>& input)
             << median << ", p99 " << p99 << ", max " << largest << ", " << equal << " points equal; mean error "
             << e_noisy << " noisy, " << e_tiled << " tiled, " << e_single << " single" << std::endl;
   // The tolerance of doc/design_notes.md, section 4c (fandisk 100k in 8 tiles: p99 0.038 sigma,
-  // max 2.7; 1M in 8 tiles: p99 0.26). Here (K = 12, sheet fits) the update's weights of sheet fits (bandwidth 0.25,
-  // shrinkage 1) let the tiles' own statistics move the points more: median 0.003, p99 0.058, max
-  // 0.69 sigma, against 0.0015, 0.019 and 0.47 with bandwidth 1 and shrinkage 4.
+  // max 2.7; 1M in 8 tiles: p99 0.26). Here (K = 12, sheet fits) the update's weights of sheet
+  // fits (bandwidth 0.25, shrinkage 1) let the tiles' own statistics move the points more: median
+  // 0.003, p99 0.058, max 0.69 sigma, against 0.0015, 0.019 and 0.47 with bandwidth 1 and
+  // shrinkage 4.
   NL_CHECK(median < 0.02);
   NL_CHECK(p99 < 0.1);
   NL_CHECK(largest < 1.);

@@ -258,13 +258,13 @@ private:
     }
   }
 
-  // The intervals of the columns (those of `self`'s cell, in `scratch`) that can hold a patch within
-  // theta of position `self`, in increasing order. In cell units (u: a descriptor's coordinate minus the low corner, times the
-  // inverse side, as the cells are computed, within 1e-9 of exact), a column whose gap to the query
-  // on the first D - 1 axes is g holds similar patches only within sqrt(theta^2 - |g|^2) of it along
-  // the last axis: only the cells there are scanned, and no column farther than theta. The margins
-  // (1e-6 of a cell, 1e-6 of theta^2) cover the rounding of the cells and of the strict test; the
-  // cells themselves depend on no margin, since the cell of a coordinate is monotone in it.
+  // The intervals of the columns (those of `self`'s cell, in `scratch`) that can hold a patch
+  // within theta of position `self`, in increasing order. In cell units (u: `cell_units()`, as the
+  // cells are computed, within 1e-9 of exact), a column whose gap to the query on the first D - 1
+  // axes is g holds similar patches only within sqrt(theta^2 - |g|^2) of it along the last axis:
+  // only the cells there are scanned, and no column farther than theta. The margins (1e-6 of a
+  // cell, 1e-6 of theta^2) cover the rounding of the cells and of the strict test; the cells
+  // themselves depend on no margin, since the cell of a coordinate is monotone in it.
   void select_intervals(Index self, Scratch& scratch) const
   {
     scratch.intervals.clear();
