@@ -30,6 +30,7 @@ nonlocal_add_test(test_normal_noise_estimation)
 nonlocal_add_test(test_ring_count_histogram)
 nonlocal_add_test(test_streaming_median)
 nonlocal_add_test(test_normal_height_update)
+nonlocal_add_test(test_move_damping)
 # The improved variant's scale from the data and its sheet-following fits.
 nonlocal_add_test(test_data_scale)
 nonlocal_add_test(test_sheet_frames)

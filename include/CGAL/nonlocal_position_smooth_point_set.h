@@ -81,6 +81,9 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
      to the fit is large against the noise (the other side of a wall thinner than the patch) get
      Gaussian weights near zero, starting from the point's 8 nearest neighbours, and peers are
      weighted by their height over that sheet, so that thin walls and plates stay two surfaces.
+     With these fits, moves larger than the noise explains are shortened (Wiener's rule on the
+     mean squared move of the point's 16 nearest points, beyond 1.5 noise sigmas), so that
+     points whose patch misleads the fit move less.
      By default the patch size follows the data: a pilot fit on the 8 nearest points measures the
      noise \f$\sigma\f$ along the normal and the point spacing \f$s\f$, and
      \f$K = 100\,(\sigma/s)^2\f$, i.e. a patch radius of about \f$5.6\sigma\f$, clamped to
@@ -330,7 +333,10 @@ nonlocal_position_smooth_point_set(PointRange& points,
     if(sheet_fits)
       NL::Sheet_update_rule().apply(k, improved.update);
     else
+    {
       improved.sheet.tau_in_sigmas = 0.;
+      improved.move_damping.threshold = 0.;
+    }
     stats.sheet_following_fits = sheet_fits;
     improved.radius = frame.to_normalized_length(radius);
     improved.iterations = iterations;

@@ -20,7 +20,8 @@ struct Stage_times
   double descriptors = 0;   ///< RPCA and singular values (0 when a search is reused)
   double frames = 0;        ///< canonical frames and octant sub-patch PCA
   double search_index = 0;  ///< building the descriptor-space grid
-  double update = 0;        ///< similar-patch queries, flip choices and averaging
+  double update = 0;        ///< the update: similar-patch queries, flip choices and averaging (paper's variant);
+                            ///< peer windows, weighted residual means and the damping of the moves (improved variant)
   double total() const { return neighbors + descriptors + frames + search_index + update; }
 };
 

@@ -11,6 +11,7 @@
 #include <CGAL/Nonlocal_smoothing/internal/height_ring_descriptor.h>
 #include <CGAL/Nonlocal_smoothing/internal/indices.h>
 #include <CGAL/Nonlocal_smoothing/internal/iteration_statistics.h>
+#include <CGAL/Nonlocal_smoothing/internal/move_damping.h>
 #include <CGAL/Nonlocal_smoothing/internal/nearest_windows.h>
 #include <CGAL/Nonlocal_smoothing/internal/normal_height_update.h>
 #include <CGAL/Nonlocal_smoothing/internal/normal_noise_estimation.h>
@@ -48,14 +49,18 @@ struct Improved_settings
   bool sheet_peers = true;         // peers weighted by their height over the centre's fitted sheet
   unsigned int tilts = 1;          // frames turned to the sheet fit's tangent plane and fitted again
   double refit_below = 0.9;        // refit at the sheet fits' noise when it is below this fraction of the core's
+  // Moves larger than the noise explains are shortened (threshold 0: off; the public function
+  // switches it off where the fits are plain).
+  Move_damping move_damping;
 };
 
 // Units of progress per point in one iteration: neighbours, frames, orientation, core fits, the
-// sheet fits (1 + tilts, twice when they are refitted), descriptors, update. Stages that do not
-// run (no refit, no sheet weights) are skipped in one step, so that the progress reaches 1.
+// sheet fits (1 + tilts, twice when they are refitted), descriptors, update, damping of the moves.
+// Stages that do not run (no refit, no sheet weights, no damping) are skipped in one step, so that
+// the progress reaches 1.
 inline std::size_t improved_progress_units(const Improved_settings& settings)
 {
-  return 6 + 2 * (1 + std::size_t(settings.tilts));
+  return 7 + 2 * (1 + std::size_t(settings.tilts));
 }
 
 // One iteration of the improved filter (MST-oriented frames, height-ring descriptors, normal-height
@@ -203,6 +208,12 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
   else
     done = update(Nearest_windows<Patch_members<Compact_patches> >(*index, patches.visit_order, settings.window,
                                                                    Patch_members<Compact_patches>(patches)));
+  // The damping's reference is the fits' noise: without a noise reading (noise-free or degenerate
+  // data) there is none, and the moves stay as they are.
+  if(done && settings.move_damping.active() && sigma > 0.)
+    done = damp_moves<ConcurrencyTag>(positions, *index, sigma, settings.move_damping, advance, updated);
+  else
+    progress.skip(n);
   times.update = watch.lap();
   return done;
 }
