@@ -1,11 +1,13 @@
 // Noise level from quadric residuals: a noisy sampled sphere gives back the noise's standard
-// deviation; a noise-free one gives ~0; descriptor normalisation divides by sigma / sqrt(count).
+// deviation; a noise-free one gives ~0; the lower decile reads the median of single-sheet fits
+// among fits across walls; descriptor normalisation divides by sigma / sqrt(count).
 #include <CGAL/Nonlocal_smoothing/internal/normal_noise_estimation.h>
 #include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
 
 #include "test_support.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -64,6 +66,58 @@ int main()
     NL_CHECK_NEAR(NL::residual_spread(fits), 1.4826, 1e-12);
     fits[0].rms_residual = 3.; fits[1].rms_residual = 1.; fits[2].rms_residual = 2.;
     NL_CHECK_NEAR(NL::estimate_normal_noise(fits), 2., 0.);
+  }
+
+  // single-sheet median noise: the lower decile, scaled by the median-to-decile ratio of
+  // sqrt(chi^2_d / d) (Wilson-Hilferty)
+  {
+    auto wilson_hilferty = [](double d, double z) { return std::pow(1. - 2. / (9. * d) + z * std::sqrt(2. / (9. * d)), 1.5); };
+    const double z10 = -1.2815515655446004;
+    std::vector<NL::Height_fit> fits(10);
+    for(std::size_t i = 0; i < 10; ++i)
+      fits[(i * 7) % 10].rms_residual = double(i + 1); // 1 ... 10, shuffled; rank 1 is 2
+    NL_CHECK_NEAR(NL::estimate_single_sheet_median_noise(fits, 26),
+                  2. * wilson_hilferty(20., 0.) / wilson_hilferty(20., z10), 1e-12);
+    NL_CHECK_NEAR(NL::estimate_single_sheet_median_noise(fits, 6), NL::estimate_normal_noise(fits), 0.);
+    NL_CHECK(NL::estimate_single_sheet_median_noise(std::vector<NL::Height_fit>(), 26) == 0.);
+
+    // Residuals of Gaussian noise with d = 20 degrees of freedom: the decile reads their median. With
+    // 30% of the fits across a wall (residuals three times larger, all above the decile) the decile
+    // of the mixture is the clean residuals' quantile 0.1 / 0.7, about 4% above their median once
+    // scaled, where the median reads the clean quantile 0.5 / 0.7, 9% above.
+    Rng rng{7};
+    const std::size_t n = 20000, d = 20;
+    std::vector<NL::Height_fit> clean(n);
+    for(NL::Height_fit& f : clean)
+    {
+      double chi2 = 0.;
+      for(std::size_t j = 0; j < d; ++j)
+      {
+        const double x = rng.normal();
+        chi2 += x * x;
+      }
+      f.rms_residual = 0.01 * std::sqrt(chi2 / double(d));
+    }
+    const double median = NL::estimate_normal_noise(clean);
+    const double single = NL::estimate_single_sheet_median_noise(clean, d + 6);
+    std::cout << "clean residuals: median " << median << ", from the lower decile " << single << std::endl;
+    NL_CHECK(std::abs(single / median - 1.) < 0.02);
+    std::vector<NL::Height_fit> mixed = clean;
+    for(std::size_t i = 0; i < n; i += 10)
+      for(std::size_t j = i; j < i + 3; ++j)
+        mixed[j].rms_residual *= 3.;
+    std::vector<double> kept; // the clean residuals left in the mixture
+    for(std::size_t i = 0; i < n; ++i)
+      if(i % 10 >= 3)
+        kept.push_back(clean[i].rms_residual);
+    std::sort(kept.begin(), kept.end());
+    const double expected = kept[std::size_t(0.1 * double(n))] * wilson_hilferty(20., 0.) / wilson_hilferty(20., z10);
+    const double mixed_single = NL::estimate_single_sheet_median_noise(mixed, d + 6);
+    std::cout << "30% across walls: median " << NL::estimate_normal_noise(mixed) << ", from the lower decile "
+              << mixed_single << " (expected " << expected << ")" << std::endl;
+    NL_CHECK_NEAR(mixed_single, expected, 1e-15);
+    NL_CHECK(std::abs(mixed_single / median - 1.) < 0.06);
+    NL_CHECK(NL::estimate_normal_noise(mixed) / median - 1. > 0.07);
   }
 
   // normalisation: component k scaled by sqrt(median count behind k) / sigma, the ring's count for

@@ -208,10 +208,13 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
   else
     done = update(Nearest_windows<Patch_members<Compact_patches> >(*index, patches.visit_order, settings.window,
                                                                    Patch_members<Compact_patches>(patches)));
-  // The damping's reference is the fits' noise: without a noise reading (noise-free or degenerate
+  // The damping's reference is the fits' noise, read on the fits that lie on one sheet (the moves it
+  // judges are those of the fits across walls): without a noise reading (noise-free or degenerate
   // data) there is none, and the moves stay as they are.
-  if(done && settings.move_damping.active() && sigma > 0.)
-    done = damp_moves<ConcurrencyTag>(positions, *index, sigma, settings.move_damping, advance, updated);
+  const double damping_sigma =
+    settings.move_damping.active() ? estimate_single_sheet_median_noise(fits, (unsigned int)(patches.stride)) : 0.;
+  if(done && damping_sigma > 0.)
+    done = damp_moves<ConcurrencyTag>(positions, *index, damping_sigma, settings.move_damping, advance, updated);
   else
     progress.skip(n);
   times.update = watch.lap();

@@ -48,10 +48,10 @@ struct Move_damping
 };
 
 // Shortens the moves `updated[i] - positions[i]` by `Move_damping::fraction()`, `index` being the
-// KD-tree of `positions` and `sigma` the noise of the iteration's fits. One unit of progress per
-// point; returns false if the progress stopped the stage (`updated` is then unspecified). Each
-// point's fraction depends only on the moves before the stage, so the result does not depend on
-// the threads.
+// KD-tree of `positions` and `sigma` the noise of the iteration's single-sheet fits
+// (`estimate_single_sheet_median_noise()`). One unit of progress per point; returns false if the
+// progress stopped the stage (`updated` is then unspecified). Each point's fraction depends only on
+// the moves before the stage, so the result does not depend on the threads.
 template <typename ConcurrencyTag, typename Advance>
 bool damp_moves(const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index, double sigma,
                 const Move_damping& damping, Advance& advance, std::vector<Eigen::Vector3d>& updated)

@@ -50,6 +50,34 @@ inline double estimate_normal_noise_small_patches(const std::vector<Height_fit>&
   return median * std::pow(1. - 2. / (9. * d), -1.5);
 }
 
+// The noise that the median of single-sheet fits would read, taken from the lower decile of the
+// fits of `k` points: patches that reach across a thin wall or a fine crease hold the shape in their
+// residuals, and on shapes made mostly of such parts they lift the median (by 15% and 27% on PU-Net
+// pulley and focal-octa at 10k points and 1% noise), while the lower decile still reads the patches
+// that lie on one sheet. The decile is scaled by the ratio of the median to the lower decile of
+// sigma sqrt(chi^2_d / d), d = k - 6 (Wilson-Hilferty, as above), so that where the fits lie on one
+// sheet the result is their median (within 4% on the other PU-Net shapes, before any smoothing).
+inline double estimate_single_sheet_median_noise(const std::vector<Height_fit>& fits, unsigned int k)
+{
+  if(fits.empty())
+    return 0.;
+  const double d = double(k) - 6.;
+  if(!(d >= 1.))
+    return estimate_normal_noise(fits);
+  // The standard normal quantile of the lower decile (a constant: Boost.Math's quantile() returns
+  // NaN under -frounding-math, which CGAL requires).
+  constexpr double decile = 0.1, decile_z = -1.2815515655446004;
+  // sqrt(chi^2_d / d) at the standard normal quantile z: (1 - 2 / (9 d) + z sqrt(2 / (9 d)))^(3/2).
+  auto rms_quantile = [d](double z)
+  {
+    const double a = 1. - 2. / (9. * d) + z * std::sqrt(2. / (9. * d));
+    return std::sqrt(a * a * a);
+  };
+  const std::size_t q = std::size_t(decile * double(fits.size()));
+  const double lower = streaming_select(fits.size(), q, [&](std::size_t i) { return fits[i].rms_residual; });
+  return lower * rms_quantile(0.) / rms_quantile(decile_z);
+}
+
 // Robust spread of the centre residuals c_i - a_i (1.4826 x median absolute value, the Gaussian
 // standard deviation for pure noise): the noise of one residual in the non-local mean.
 inline double residual_spread(const std::vector<Height_fit>& fits)
