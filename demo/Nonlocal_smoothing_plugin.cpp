@@ -43,7 +43,7 @@ namespace NLP = CGAL::Nonlocal_smoothing::parameters;
 struct Nonlocal_smoothing_settings
 {
   NLS::Variant variant = NLS::default_variant;
-  int number_of_neighbors = 50;
+  int number_of_neighbors = 0; // 0: the library's default (from the data with the improved variant)
   int number_of_iterations = int(NLS::default_number_of_iterations(NLS::default_variant));
   // The paper's variant only (the library rejects them with the improved one):
   double similarity_threshold = NLS::default_similarity_threshold;
@@ -75,19 +75,27 @@ struct Nonlocal_smoothing_functor
       const auto common = NLP::combine(CGAL::parameters::point_map(points->point_map())
                                          .number_of_iterations(settings.number_of_iterations)
                                          .callback(*(this->callback())),
-                                       NLP::variant(settings.variant),
-                                       NLP::number_of_neighbors(unsigned(settings.number_of_neighbors)));
+                                       NLP::variant(settings.variant));
       // Each variant gets only its own parameters: the library rejects the others'.
-      if(settings.paper())
-        *statistics = CGAL::nonlocal_position_smooth_point_set<Concurrency_tag>(
-          points->all_or_selection_if_not_empty(),
-          NLP::combine(common,
-                       NLP::similarity_threshold(settings.similarity_threshold),
-                       NLP::iteration_scheme(settings.scheme),
-                       NLP::maximum_similar_patches(std::size_t(settings.maximum_similar_patches))));
+      auto run = [&](const auto& np)
+      {
+        if(settings.paper())
+          *statistics = CGAL::nonlocal_position_smooth_point_set<Concurrency_tag>(
+            points->all_or_selection_if_not_empty(),
+            NLP::combine(np,
+                         NLP::similarity_threshold(settings.similarity_threshold),
+                         NLP::iteration_scheme(settings.scheme),
+                         NLP::maximum_similar_patches(std::size_t(settings.maximum_similar_patches))));
+        else
+          *statistics = CGAL::nonlocal_position_smooth_point_set<Concurrency_tag>(
+            points->all_or_selection_if_not_empty(), np);
+      };
+      // K not given: the library chooses it (from the measured noise and spacing with the
+      // improved variant, from the number of points with the paper's).
+      if(settings.number_of_neighbors > 0)
+        run(NLP::combine(common, NLP::number_of_neighbors(unsigned(settings.number_of_neighbors))));
       else
-        *statistics = CGAL::nonlocal_position_smooth_point_set<Concurrency_tag>(
-          points->all_or_selection_if_not_empty(), common);
+        run(common);
     }
     catch(const std::exception& e)
     {
@@ -110,12 +118,14 @@ class Point_set_demo_nonlocal_smoothing_dialog
 {
   Q_OBJECT
 public:
-  // The defaults are the library's (K grows with the number of points).
-  Point_set_demo_nonlocal_smoothing_dialog(std::size_t number_of_points, QWidget* parent = nullptr)
+  // The defaults are the library's: K is not given unless the user sets it (the spin box's
+  // minimum stands for "not given"), so that the improved variant takes it from the data.
+  explicit Point_set_demo_nonlocal_smoothing_dialog(QWidget* parent = nullptr)
     : QDialog(parent)
   {
     setupUi(this);
-    m_neighbors->setValue(int(NLS::default_number_of_neighbors(number_of_points)));
+    m_neighbors->setSpecialValueText(tr("from the data"));
+    m_neighbors->setValue(m_neighbors->minimum());
     m_theta->setValue(NLS::default_similarity_threshold);
     // The threshold, the scheme and the cap belong to the paper's variant only; each variant has
     // its own default number of iterations (the library's).
@@ -134,7 +144,7 @@ public:
   Nonlocal_smoothing_settings settings() const
   {
     Nonlocal_smoothing_settings s;
-    s.number_of_neighbors = m_neighbors->value();
+    s.number_of_neighbors = m_neighbors->value() == m_neighbors->minimum() ? 0 : m_neighbors->value();
     s.similarity_threshold = m_theta->value();
     s.number_of_iterations = m_iterations->value();
     s.variant = m_variant->currentIndex() == 1 ? NLS::Variant::PAPER : NLS::Variant::IMPROVED;
@@ -187,8 +197,9 @@ public Q_SLOTS:
 
   // For the demo's Qt Script interface (the plugin is the script object
   // `nonlocal_smoothing_plugin`): smooths the selected point set item with the
-  // given parameters, without any dialog; scheme is 1 or 2. Returns false, with
-  // a message on stderr, on failure or interruption.
+  // given parameters, without any dialog; scheme is 1 or 2, number_of_neighbors 0
+  // takes the library's default. Returns false, with a message on stderr, on
+  // failure or interruption.
   bool smooth_selected_item(int number_of_neighbors, double similarity_threshold,
                             int number_of_iterations, int scheme);
 
@@ -219,7 +230,9 @@ bool Polyhedron_demo_nonlocal_smoothing_plugin::smooth(Scene_points_with_normal_
   std::cerr << "Non-local position smoothing of " << item->name().toStdString()
             << " (" << std::distance(points->all_or_selection_if_not_empty().begin(),
                                      points->all_or_selection_if_not_empty().end())
-            << " points) with K = " << settings.number_of_neighbors << ", "
+            << " points) with K = "
+            << (settings.number_of_neighbors > 0 ? std::to_string(settings.number_of_neighbors) : "the library's default")
+            << ", "
             << settings.number_of_iterations << " iteration(s), ";
   // The threshold, the scheme and the cap belong to the paper's variant only.
   if(settings.paper())
@@ -301,9 +314,7 @@ void Polyhedron_demo_nonlocal_smoothing_plugin::on_actionNonlocalSmoothing_trigg
   const Point_set* points = item->point_set();
   if(points == nullptr)
     return;
-  Point_set_demo_nonlocal_smoothing_dialog dialog(
-    std::size_t(std::distance(points->all_or_selection_if_not_empty().begin(),
-                              points->all_or_selection_if_not_empty().end())), mw);
+  Point_set_demo_nonlocal_smoothing_dialog dialog(mw);
   if(!dialog.exec())
     return;
   smooth(item, dialog.settings(), dialog.keep_copy(), true);

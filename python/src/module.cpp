@@ -255,7 +255,10 @@ variant : {"default", "improved", "paper"}
     The filter; "default" is the library's default (the improved variant).
 k : int, optional
     number_of_neighbors: the patch size K, the point itself included (>= 3).
-    Default: from the number of distinct points, 50 below 20k, 80 below 40k,
+    Default: with the improved variant, from the data: 100 (sigma / s)^2 for
+    the measured noise sigma and spacing s, within [12, the table], the table
+    where the fits do not follow the sheets; with the paper's, the table. The
+    table, of the number of distinct points: 50 below 20k, 80 below 40k,
     100 below 80k, 120 above.
 iterations : int, optional
     number_of_iterations. Default: 2 with the improved variant, 1 with the

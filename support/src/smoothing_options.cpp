@@ -130,8 +130,10 @@ po::options_description common_smoothing_options()
     ("variant", po::value<std::string>()->value_name("V"),
      "improved (the default) or paper; 'default' is the library's default")
     ("neighbors,k", po::value<std::string>()->value_name("K"),
-     "patch size K, nearest neighbours with the point itself (integer >= 3; default from the number "
-     "of points: 50 below 20k, 80 below 40k, 100 below 80k, else 120)")
+     "patch size K, nearest neighbours with the point itself (integer >= 3; default: with the improved "
+     "variant from the data, 100 (sigma / s)^2 for the measured noise sigma and spacing s, within [12, "
+     "the table], the table where the fits do not follow the sheets; with the paper's, the table; the "
+     "table: 50 below 20k points, 80 below 40k, 100 below 80k, else 120)")
     ("radius", po::value<std::string>()->value_name("R"),
      "also limit patches to radius R, input units (>= 0; 0 = none, the default)")
     ("iterations,n", po::value<std::string>()->value_name("N"),
