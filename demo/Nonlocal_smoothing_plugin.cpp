@@ -331,6 +331,13 @@ bool Polyhedron_demo_nonlocal_smoothing_plugin::smooth_selected_item(int number_
     std::cerr << "nonlocal_smoothing_plugin: the selected item is not a point set" << std::endl;
     return false;
   }
+  if(number_of_neighbors < 0)
+  {
+    std::cerr << "nonlocal_smoothing_plugin: the number of neighbors must be at least 3, or 0 for the "
+                 "library's default, not "
+              << number_of_neighbors << std::endl;
+    return false;
+  }
   if(scheme != 1 && scheme != 2)
   {
     std::cerr << "nonlocal_smoothing_plugin: the iteration scheme must be 1 or 2, not "
