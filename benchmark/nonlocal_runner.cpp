@@ -76,6 +76,8 @@ Run_output run_nonlocal(const Method& m, std::vector<Point_3>& points)
     p << " theta=" << stats.similarity_threshold;
   else
     p << " window=" << stats.peer_window_size << " sheet_fits=" << (stats.sheet_following_fits ? "yes" : "no");
+    if(stats.wide_fit_size != 0)
+      p << " wide=" << stats.wide_fit_size;
   p << " iters=" << stats.iterations_done;
   if(paper)
     p << " scheme=" << (o.scheme == NL::Iteration_scheme::REUSE_FIRST_SEARCH ? 2 : 1)

@@ -31,9 +31,10 @@ nonlocal_add_test(test_ring_count_histogram)
 nonlocal_add_test(test_streaming_median)
 nonlocal_add_test(test_normal_height_update)
 nonlocal_add_test(test_move_damping)
-# The improved variant's scale from the data and its sheet-following fits.
+# The improved variant's scale from the data, its sheet-following fits and their wide fits.
 nonlocal_add_test(test_data_scale)
 nonlocal_add_test(test_sheet_frames)
+nonlocal_add_test(test_wide_fits)
 # Shared by both pipelines: repeated positions, progress; the improved variant's storage order and
 # the memory it frees.
 nonlocal_add_test(test_normalized_frame)

@@ -424,6 +424,7 @@ static void variants_and_their_parameters()
   NL_CHECK(st.variant == NL::Variant::IMPROVED && st.iterations_done == 2 && st.number_of_neighbors == k);
   NL_CHECK(st.peer_window_size == 5 * k && st.similarity_threshold == 0.);
   NL_CHECK(st.sheet_following_fits); // noise below the spacing
+  NL_CHECK(st.wide_fit_size == NL::internal::Wide_fit_rule().wide_size(k, pts.size()));
 
   // The same neighbourhood given explicitly gives the same result.
   std::vector<Point> b = pts;
@@ -435,6 +436,13 @@ static void variants_and_their_parameters()
   const NL::Statistics sp = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(c, NLP::variant(NL::Variant::PAPER));
   NL_CHECK(sp.variant == NL::Variant::PAPER && sp.iterations_done == 1 && max_distance(c, a) > 0.);
   NL_CHECK(sp.similarity_threshold == NL::default_similarity_threshold && sp.peer_window_size == 0);
+  // Without the wide fits (where there are some) the result differs, and is reported so.
+  if(st.wide_fit_size != 0)
+  {
+    std::vector<Point> w = pts;
+    const NL::Statistics sw = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(w, NLP::wide_fit_size(0u));
+    NL_CHECK(sw.wide_fit_size == 0 && max_distance(w, a) > 0. && sphere_error(w) < 0.75 * before);
+  }
   std::vector<Point> d = pts;
   CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(d, NLP::peer_window_size(100u));
   NL_CHECK(max_distance(d, a) > 0. && sphere_error(d) < 0.75 * before);
@@ -475,6 +483,8 @@ static void variants_and_their_parameters()
   rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::sheet_following(NL::Sheet_following::ALWAYS)),
            "sheet_following");
   rejected(NLP::combine(NLP::number_of_neighbors(30u), NLP::peer_window_size(29u)), "peer_window_size");
+  rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::wide_fit_size(48u)), "wide_fit_size");
+  rejected(NLP::combine(NLP::number_of_neighbors(12u), NLP::wide_fit_size(12u)), "wide_fit_size");
   rejected(NLP::variant(NL::Variant(7)), "variant");
   rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::similarity_threshold(0.)), "similarity_threshold");
   rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::similarity_threshold(-1.)), "similarity_threshold");

@@ -6,6 +6,7 @@
 //    flatter than before;
 //  - closed thin shell: a hollow ball whose wall is 2 spacings thick (outer and inner spheres, the
 //    solid between them); the mean of each sheet must not move into the wall by more than sigma.
+// Both run with the default call and with K = 12 given, where the wide fits of 48 points run too.
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/nonlocal_position_smooth_point_set.h>
 #include "test_support.h"
@@ -59,7 +60,16 @@ static Sheet_stats sheet_stats(const std::vector<Point>& pts, std::size_t begin,
   return st;
 }
 
-static void test_thin_plate()
+// The default call (k = 0), or the call with K = k.
+static CGAL::Nonlocal_smoothing::Statistics smooth(std::vector<Point>& pts, unsigned int k)
+{
+  if(k == 0)
+    return CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(pts);
+  return CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(
+    pts, CGAL::Nonlocal_smoothing::parameters::number_of_neighbors(k));
+}
+
+static void test_thin_plate(unsigned int k)
 {
   const int side = 50;
   const double gap = 2., sigma = 0.3;
@@ -69,9 +79,10 @@ static void test_thin_plate()
     std::vector<Point> pts = noisy_plate(side, gap, sigma, seed);
     const double lo = 8., hi = side - 9.;
     const Sheet_stats b0 = sheet_stats(pts, 0, half, lo, hi), b1 = sheet_stats(pts, half, 2 * half, lo, hi);
-    const CGAL::Nonlocal_smoothing::Statistics stats = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(pts);
+    const CGAL::Nonlocal_smoothing::Statistics stats = smooth(pts, k);
     const Sheet_stats a0 = sheet_stats(pts, 0, half, lo, hi), a1 = sheet_stats(pts, half, 2 * half, lo, hi);
-    std::cout << "thin plate, seed " << seed << ", K = " << stats.number_of_neighbors << ": gap "
+    std::cout << "thin plate, seed " << seed << ", K = " << stats.number_of_neighbors << ", wide fits "
+              << stats.wide_fit_size << ": gap "
               << b1.mean - b0.mean << " -> " << a1.mean - a0.mean << " (clean " << gap << "), rms "
               << b0.rms << " / " << b1.rms << " -> " << a0.rms << " / " << a1.rms << std::endl;
     NL_CHECK(a1.mean - a0.mean > gap - sigma);
@@ -100,7 +111,7 @@ static double mean_radius(const std::vector<Point>& pts, std::size_t begin, std:
   return s / double(end - begin);
 }
 
-static void test_closed_thin_shell()
+static void test_closed_thin_shell(unsigned int k)
 {
   // Outer sphere of radius 1 with 5000 points: spacing s = sqrt(4 pi / 5000) ~ 0.050; the inner
   // sphere lies 2 s deeper, sampled at the same density. Noise 0.3 s.
@@ -113,9 +124,10 @@ static void test_closed_thin_shell()
   add_noisy_sphere(pts, n_outer, r_outer, sigma, rng);
   add_noisy_sphere(pts, n_inner, r_inner, sigma, rng);
   const double before_outer = mean_radius(pts, 0, n_outer), before_inner = mean_radius(pts, n_outer, pts.size());
-  const CGAL::Nonlocal_smoothing::Statistics stats = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(pts);
+  const CGAL::Nonlocal_smoothing::Statistics stats = smooth(pts, k);
   const double after_outer = mean_radius(pts, 0, n_outer), after_inner = mean_radius(pts, n_outer, pts.size());
-  std::cout << "closed thin shell, K = " << stats.number_of_neighbors << ": outer mean radius " << before_outer
+  std::cout << "closed thin shell, K = " << stats.number_of_neighbors << ", wide fits " << stats.wide_fit_size
+            << ": outer mean radius " << before_outer
             << " -> " << after_outer << " (clean " << r_outer << "), inner " << before_inner << " -> "
             << after_inner << " (clean " << r_inner << "), sigma " << sigma << std::endl;
   // Inward for the solid wall: the outer sheet towards the centre, the inner sheet away from it.
@@ -126,7 +138,11 @@ static void test_closed_thin_shell()
 
 int main()
 {
-  test_thin_plate();
-  test_closed_thin_shell();
+  // The default call, and K = 12 given, where the wide fits of 48 points run as well.
+  for(unsigned int k : {0u, 12u})
+  {
+    test_thin_plate(k);
+    test_closed_thin_shell(k);
+  }
   return nonlocal_test_result();
 }

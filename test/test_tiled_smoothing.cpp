@@ -104,10 +104,13 @@ void test_eight_tiles(const std::vector<Point>& input)
   // max 2.7; 1M in 8 tiles: p99 0.26). Here (K = 12, sheet fits) the update's weights of sheet
   // fits (bandwidth 0.25, shrinkage 1) let the tiles' own statistics move the points more: median
   // 0.003, p99 0.058, max 0.69 sigma, against 0.0015, 0.019 and 0.47 with bandwidth 1 and
-  // shrinkage 4.
+  // shrinkage 4. With K = 12 the wide fits run too (`wide_fits.h`): a point whose wide fit is at
+  // the test's tolerance takes it in one run and not in the other when a tile's noise reading
+  // differs a little from the whole cloud's, and the two fits are up to the tolerance apart,
+  // 3 x 2 sigma sqrt(1/12 - 1/48) = 1.5 sigma: median 0.0015, p99 0.053, max 1.23 sigma.
   NL_CHECK(median < 0.02);
   NL_CHECK(p99 < 0.1);
-  NL_CHECK(largest < 1.);
+  NL_CHECK(largest < 2.);
   NL_CHECK(e_tiled < 0.5 * e_noisy);
   NL_CHECK_CLOSE(e_tiled, e_single, 0.02);
 }

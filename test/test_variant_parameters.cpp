@@ -12,12 +12,12 @@ namespace NL = CGAL::Nonlocal_smoothing::internal;
 using CGAL::Nonlocal_smoothing::Iteration_scheme;
 
 static std::string refusal(unsigned int k, std::size_t n, std::size_t largest_n, unsigned int iterations, double radius,
-                           double theta, unsigned int window)
+                           double theta, unsigned int window, unsigned int wide_k = 0)
 {
   try
   {
     NL::check_parameter_values(k, k, n, largest_n, iterations, radius, theta,
-                               Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES, window);
+                               Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES, window, wide_k);
   }
   catch(const std::invalid_argument& e)
   {
@@ -45,5 +45,9 @@ int main()
   NL_CHECK(says(refusal(10, 100, 1000, 2, 0., 0., 50), "similarity_threshold"));
   NL_CHECK(says(refusal(10, 100, 1000, 2, 0., inf, 50), "similarity_threshold"));
   NL_CHECK(says(refusal(10, 100, 1000, 2, 0., 0.01, 9), "peer_window_size must be at least number_of_neighbors"));
+  NL_CHECK(refusal(10, 100, 1000, 2, 0., 0.01, 50, 40).empty());
+  NL_CHECK(says(refusal(10, 100, 1000, 2, 0., 0.01, 50, 10), "wide_fit_size must be 0 or larger than number_of_neighbors"));
+  NL_CHECK(says(refusal(10, 100, 1000, 2, 0., 0.01, 50, 100), "need more than wide_fit_size = 100 distinct points, got 100"));
+  NL_CHECK(says(refusal(10, 100, 1000, 2, 0.5, 0.01, 50, 40), "cannot be combined with neighbor_radius"));
   return nonlocal_test_result();
 }

@@ -81,6 +81,8 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
      to the fit is large against the noise (the other side of a wall thinner than the patch) get
      Gaussian weights near zero, starting from the point's 8 nearest neighbours, and peers are
      weighted by their height over that sheet, so that thin walls and plates stay two surfaces.
+     Where the patch is small (\f$K \leq 16\f$), each point is also fitted on its \f$4K\f$
+     nearest points, and that fit is used where it agrees with the small one (see `wide_fit_size`).
      With these fits, moves larger than the noise explains are shortened (Wiener's rule on the
      mean squared move of the point's 16 nearest points, beyond 1.5 noise sigmas), so that
      points whose patch misleads the fit move less.
@@ -167,6 +169,19 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
        \cgalParamType{`CGAL::Nonlocal_smoothing::Sheet_following`}
        \cgalParamDefault{`Sheet_following::FROM_DATA`: they do, unless the noise measured on the cloud is above
                          2 point spacings (`Statistics::sheet_following_fits` reports the choice)}
+     \cgalParamNEnd
+     \cgalParamNBegin{wide_fit_size}
+       \cgalParamDescription{improved variant with sheet-following fits only: the size of a second, wider patch
+                             (the point's nearest points) whose sheet fit replaces the point's own fit where the two
+                             put the surface within 3 standard deviations of their difference, so that flat and smooth
+                             parts are fitted on more points while detail, edges and thin walls keep the small patch;
+                             `0` for none; `CGAL::Nonlocal_smoothing::parameters::wide_fit_size()`}
+       \cgalParamType{unsigned int}
+       \cgalParamDefault{\f$4K\f$ where \f$K \leq 16\f$ (from the data: noise below about 0.4 point spacing, or
+                         given), `0` otherwise and with `neighbor_radius` or plain fits (`Statistics::wide_fit_size`
+                         reports the value used)}
+       \cgalParamExtra{`0` or larger than \f$K\f$, and the range must hold more distinct points; not with
+                       `neighbor_radius`.}
      \cgalParamNEnd
      \cgalParamNBegin{similarity_threshold}
        \cgalParamDescription{paper's variant only: the threshold \f$\theta\f$ on the Euclidean distance between
@@ -305,8 +320,14 @@ nonlocal_position_smooth_point_set(PointRange& points,
   improved.window = choose_parameter(get_parameter(np, NLnp::peer_window_size),
                                      Nonlocal_smoothing::default_peer_window_size(k));
 
+  // The wide fits: by default for small k-nearest patches with the sheet fits (`Wide_fit_rule`).
+  const bool wide_given = !parameters::is_default_parameter<NamedParameters, NLnp::wide_fit_size_t>::value;
+  const unsigned int wide_k =
+    wide_given ? choose_parameter(get_parameter(np, NLnp::wide_fit_size), 0u)
+               : (sheet_fits && radius == 0. ? NL::Wide_fit_rule().wide_size(k, std::size_t(n)) : 0u);
+
   NL::check_parameter_values(k, minimum_k, n, std::size_t((std::numeric_limits<NL::Index>::max)()), iterations,
-                             radius, paper.theta, paper.scheme, improved.window);
+                             radius, paper.theta, paper.scheme, improved.window, wide_k);
 
   Nonlocal_smoothing::Statistics stats;
   stats.variant = variant;
@@ -338,6 +359,8 @@ nonlocal_position_smooth_point_set(PointRange& points,
       improved.move_damping.threshold = 0.;
     }
     stats.sheet_following_fits = sheet_fits;
+    improved.wide_k = sheet_fits ? wide_k : 0u;
+    stats.wide_fit_size = improved.wide_k;
     improved.radius = frame.to_normalized_length(radius);
     improved.iterations = iterations;
     stats.peer_window_size = improved.window;

@@ -89,12 +89,15 @@ inline double neighbor_radius_quantile(const Neighbor_index& index, const std::v
 // The settings of a run in tiles of a cloud of `n` points, measured on `sample` (the core points of
 // one tile, in the input's units): whether the fits follow the sheets and the improved variant's
 // default K from its pilot on that tile (as the public function measures them on the whole cloud,
-// with the paper's table for n points), the default window 5K, and the halo of `tile_halo_width()`
-// at the measured window and patch radii. `k` or `window` 0 means the default.
+// with the paper's table for n points), the default window 5K, the wide fits' patch as the public
+// function chooses it for that K (sheet fits, no `radius`), and the halo of
+// `tile_halo_width()` at the measured window and patch radii (the wide patch's, where there is one).
+// `k` or `window` 0 means the default.
 template <typename ConcurrencyTag>
 Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, std::size_t n, unsigned int k,
                                     unsigned int window, unsigned int iterations,
-                                    Sheet_following sheet_following = Sheet_following::FROM_DATA)
+                                    Sheet_following sheet_following = Sheet_following::FROM_DATA,
+                                    double radius = 0.)
 {
   Normalized_frame frame(sample.begin(), sample.end(), CGAL::Identity_property_map<Eigen::Vector3d>());
   const std::vector<Eigen::Vector3d> positions = distinct_positions(frame.take_points()).points;
@@ -103,9 +106,10 @@ Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, 
   s.sheet_fits = sheet_fits_chosen(sheet_following, positions, index, CGAL::Nonlocal_smoothing::default_number_of_neighbors(n));
   s.k = k != 0 ? k : default_patch_size<ConcurrencyTag>(Variant::IMPROVED, s.sheet_fits, positions, &index, n);
   s.window = window != 0 ? window : CGAL::Nonlocal_smoothing::default_peer_window_size(s.k);
+  s.wide_k = s.sheet_fits && radius == 0. ? Wide_fit_rule().wide_size(s.k, n) : 0u;
   s.iterations = iterations;
   s.window_radius = frame.to_input_length(neighbor_radius_quantile(index, positions, s.window));
-  s.patch_radius = frame.to_input_length(neighbor_radius_quantile(index, positions, s.k));
+  s.patch_radius = frame.to_input_length(neighbor_radius_quantile(index, positions, (std::max)(s.k, s.wide_k)));
   s.halo = tile_halo_width(s.window_radius, s.patch_radius, s.iterations);
   return s;
 }
@@ -213,7 +217,7 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
   const NL::Tile_settings settings = NL::measure_tile_settings<ConcurrencyTag>(
     NL::largest_core([&coords](const auto& f) { std::for_each(coords.begin(), coords.end(), f); },
                      Tiling(sample, stride, tile_points, 0.)),
-    n, k, window, iterations, sheet_following);
+    n, k, window, iterations, sheet_following, radius);
   if(tile_points < 2 * std::size_t(settings.window + 1))
     throw std::invalid_argument(who + "tile_points must be at least twice the peer window + 1 (" +
                                 std::to_string(2 * std::size_t(settings.window + 1)) + ")");
@@ -233,6 +237,7 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
   stats.number_of_neighbors = settings.k;
   stats.peer_window_size = settings.window;
   stats.sheet_following_fits = settings.sheet_fits;
+  stats.wide_fit_size = settings.wide_k;
   stats.number_of_tiles = tiling.size();
   stats.points_in_halos = total - n;
 

@@ -154,7 +154,7 @@ py::dict to_dict(const Statistics& s)
   return py::dict("variant"_a = variant_name(s.variant), "number_of_points"_a = s.number_of_points,
                   "number_of_distinct_points"_a = s.number_of_distinct_points,
                   "number_of_neighbors"_a = s.number_of_neighbors, "peer_window_size"_a = s.peer_window_size,
-                  "sheet_following_fits"_a = s.sheet_following_fits,
+                  "sheet_following_fits"_a = s.sheet_following_fits, "wide_fit_size"_a = s.wide_fit_size,
                   "similarity_threshold"_a = s.similarity_threshold,
                   "bounding_box_diagonal"_a = s.bounding_box_diagonal, "iterations_done"_a = s.iterations_done,
                   "interrupted"_a = s.interrupted, "mean_displacement"_a = s.mean_displacement,

@@ -74,7 +74,9 @@ def test_equals_the_tool_and_the_single_run(cluster, sheet):
     assert np.array_equal(result, tool_result)
     single = smooth(points, k=12)
     distance = np.linalg.norm(result - single, axis=1) / SIGMA
-    assert np.median(distance) < 0.02 and np.percentile(distance, 99) < 0.1 and distance.max() < 0.5
+    # The few largest differences are points at the wide fits' threshold, taken in one run and not
+    # in the other: the two fits are up to 1.5 sigma apart at K = 12 (the library's wide_fits.h).
+    assert np.median(distance) < 0.02 and np.percentile(distance, 99) < 0.1 and distance.max() < 2.0
     assert not [f for f in os.listdir(d) if "nonlocal-tiles" in f]
 
 

@@ -137,7 +137,11 @@ void print_summary(std::ostream& os, const T::Options& o, const NL::Statistics& 
   if(paper)
     os << ", theta = " << st.similarity_threshold;
   else
+  {
     os << ", peer window = " << st.peer_window_size << ", sheet fits = " << (st.sheet_following_fits ? "yes" : "no");
+    if(st.wide_fit_size != 0)
+      os << ", wide fits = " << st.wide_fit_size;
+  }
   os << ", iterations = " << st.iterations_done;
   if(paper)
     os << ", scheme = " << (s.scheme == NL::Iteration_scheme::REUSE_FIRST_SEARCH ? 2 : 1);
@@ -184,7 +188,10 @@ void print_tiled_summary(std::ostream& os, const T::Options& o, const T::Tiled_r
   os << "nonlocal_smooth: " << o.input << " -> " << o.output << " (in tiles)\n"
      << "  points                 " << st.number_of_points << "\n"
      << "  parameters             K = " << st.number_of_neighbors << ", peer window = " << st.peer_window_size
-     << ", sheet fits = " << (st.sheet_following_fits ? "yes" : "no") << ", iterations = " << st.iterations_done << ", variant = improved\n"
+     << ", sheet fits = " << (st.sheet_following_fits ? "yes" : "no");
+  if(st.wide_fit_size != 0)
+    os << ", wide fits = " << st.wide_fit_size;
+  os << ", iterations = " << st.iterations_done << ", variant = improved\n"
      << "  tiles                  " << st.number_of_tiles << " of at most " << r.tile_points
      << " points, halo " << r.halo << " (input units), largest tile with its halo " << r.largest_tile
      << " points, " << st.points_in_halos << " halo points in all\n"

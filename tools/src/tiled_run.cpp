@@ -160,6 +160,7 @@ Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string
   report.stats.number_of_neighbors = plan.settings.k;
   report.stats.peer_window_size = plan.settings.window;
   report.stats.sheet_following_fits = plan.settings.sheet_fits;
+  report.stats.wide_fit_size = plan.settings.wide_k;
   report.stats.iterations_done = plan.settings.iterations;
   report.stats.number_of_tiles = plan.tiles();
   report.stats.points_in_halos = total - n;

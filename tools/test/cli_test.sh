@@ -323,7 +323,7 @@ summary)
   done
   # The improved variant has no threshold or scheme, but a peer window (5K by default).
   run "${SMALL[@]}" --iterations 2 in.xyz default.xyz; expect_rc 0
-  echo "$OUT" | grep -qF "K = 10, peer window = 50, sheet fits = yes, iterations = 2, variant = improved (default)" || fail "default summary: $OUT"
+  echo "$OUT" | grep -qF "K = 10, peer window = 50, sheet fits = yes, wide fits = 40, iterations = 2, variant = improved (default)" || fail "default summary: $OUT"
   echo "$OUT" | grep -q "theta = \|scheme = " && fail "theta or scheme reported for the improved variant: $OUT"
   echo "$OUT" | grep -qF "mean weighted peers" || fail "improved summary lacks the peer count: $OUT"
   # The choice of the fits can be forced; the paper's variant has no such fits.

@@ -118,6 +118,7 @@ enum variant_t { variant };
 enum peer_window_size_t { peer_window_size };
 enum descriptor_frame_t { descriptor_frame };
 enum sheet_following_t { sheet_following };
+enum wide_fit_size_t { wide_fit_size };
 
 } // namespace internal_np
 /// \endcond
@@ -187,6 +188,7 @@ CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(variant)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(peer_window_size)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(descriptor_frame)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(sheet_following)
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(wide_fit_size)
 /// @}
 
 #undef CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER

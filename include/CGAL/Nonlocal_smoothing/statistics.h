@@ -47,6 +47,7 @@ struct Statistics
   std::size_t number_of_neighbors = 0;   ///< \f$K\f$ actually used
   std::size_t peer_window_size = 0;      ///< the improved variant's peer window actually used (0 with the paper's)
   bool sheet_following_fits = false;      ///< the improved variant's fits followed each point's own sheet (`Sheet_following`)
+  std::size_t wide_fit_size = 0;          ///< the improved variant's wide patch (`wide_fit_size`), 0 for none
   double similarity_threshold = 0;        ///< \f$\theta\f$ actually used, in the normalised frame (0 with the improved variant)
   double bounding_box_diagonal = 0;       ///< length of the input's bounding-box diagonal (the unit of \f$\theta\f$)
   std::size_t iterations_done = 0;        ///< completed iterations

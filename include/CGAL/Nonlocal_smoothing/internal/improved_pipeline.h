@@ -21,6 +21,7 @@
 #include <CGAL/Nonlocal_smoothing/internal/progress.h>
 #include <CGAL/Nonlocal_smoothing/internal/sheet_frames.h>
 #include <CGAL/Nonlocal_smoothing/internal/stopwatch.h>
+#include <CGAL/Nonlocal_smoothing/internal/wide_fits.h>
 
 #include <CGAL/for_each.h>
 
@@ -52,15 +53,19 @@ struct Improved_settings
   // Moves larger than the noise explains are shortened (threshold 0: off; the public function
   // switches it off where the fits are plain).
   Move_damping move_damping;
+  // The wide fits (`adopt_agreeing_wide_fits()`): their patch size, 0 for none, and the test's
+  // agreement in standard deviations. With the sheet fits only.
+  unsigned int wide_k = 0;
+  double wide_agreement_in_sds = Wide_fit_rule().agreement_in_sds;
 };
 
 // Units of progress per point in one iteration: neighbours, frames, orientation, core fits, the
-// sheet fits (1 + tilts, twice when they are refitted), descriptors, update, damping of the moves.
-// Stages that do not run (no refit, no sheet weights, no damping) are skipped in one step, so that
-// the progress reaches 1.
+// sheet fits (1 + tilts, twice when they are refitted), descriptors, wide fits, update, damping of
+// the moves. Stages that do not run (no refit, no sheet weights, no wide fits, no damping) are
+// skipped in one step, so that the progress reaches 1.
 inline std::size_t improved_progress_units(const Improved_settings& settings)
 {
-  return 7 + 2 * (1 + std::size_t(settings.tilts));
+  return 8 + 2 * (1 + std::size_t(settings.tilts));
 }
 
 // One iteration of the improved filter (MST-oriented frames, height-ring descriptors, normal-height
@@ -145,8 +150,15 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
   }
   times.frames = watch.lap();
 
+  // The noise and the ring scale of the descriptors, and the damping's reference, are read on the
+  // patches' own fits, before any is replaced by its wide fit.
   const double sigma = estimate_normal_noise(fits);
   const double r0 = median_radius(fits);
+  // The damping's reference is the fits' noise, read on the fits that lie on one sheet (the moves it
+  // judges are those of the fits across walls): without a noise reading (noise-free or degenerate
+  // data) there is none, and the moves stay as they are.
+  const double damping_sigma =
+    settings.move_damping.active() ? estimate_single_sheet_median_noise(fits, (unsigned int)(patches.stride)) : 0.;
   std::vector<Height_ring_descriptor> descriptors;
   {
     Ring_count_histogram<Height_ring_layout::rings> counts(patches.stride);
@@ -165,6 +177,23 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
     normalize_descriptors(descriptors, counts, sigma);
   }
   times.descriptors = watch.lap();
+
+  // The KD-tree again, for the wide fits and the windows.
+  index.reset(new Neighbor_index(positions));
+  times.neighbors += watch.lap();
+  // The wide fits replace the patches' own where they agree (the descriptors keep the patches'
+  // frames: they compare patches of one scale).
+  if(settings.wide_k > k && sheet.sigma > 0.)
+  {
+    std::size_t adopted = 0;
+    const double tolerance = wide_fit_tolerance(sheet.sigma, k, settings.wide_k, settings.wide_agreement_in_sds);
+    if(!adopt_agreeing_wide_fits<ConcurrencyTag>(positions, *index, patches.visit_order, settings.wide_k, sheet,
+                                                 settings.tilts, tolerance, advance, frames, fits, adopted))
+      return false;
+    times.frames += watch.lap();
+  }
+  else
+    progress.skip(n);
 
   // The update is given the peers without the own patch, which the NEAREST ablation would need.
   CGAL_precondition(settings.update.peers != Normal_height_peers::NEAREST);
@@ -196,9 +225,6 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
       peer_count[i] = std::size_t(std::lround(r.effective_peers));
     });
   };
-  // The KD-tree again, for the windows.
-  index.reset(new Neighbor_index(positions));
-  times.neighbors += watch.lap();
   bool done = false;
   if(radius == 0.)
   {
@@ -208,11 +234,6 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
   else
     done = update(Nearest_windows<Patch_members<Compact_patches> >(*index, patches.visit_order, settings.window,
                                                                    Patch_members<Compact_patches>(patches)));
-  // The damping's reference is the fits' noise, read on the fits that lie on one sheet (the moves it
-  // judges are those of the fits across walls): without a noise reading (noise-free or degenerate
-  // data) there is none, and the moves stay as they are.
-  const double damping_sigma =
-    settings.move_damping.active() ? estimate_single_sheet_median_noise(fits, (unsigned int)(patches.stride)) : 0.;
   if(done && damping_sigma > 0.)
     done = damp_moves<ConcurrencyTag>(positions, *index, damping_sigma, settings.move_damping, advance, updated);
   else

@@ -48,6 +48,7 @@ void reject_parameters_of_other_variant(CGAL::Nonlocal_smoothing::Variant varian
     const char* improved = "the improved variant (Variant::IMPROVED)";
     reject_if_given<NamedParameters, NLnp::peer_window_size_t>("peer_window_size", improved);
     reject_if_given<NamedParameters, NLnp::sheet_following_t>("sheet_following", improved);
+    reject_if_given<NamedParameters, NLnp::wide_fit_size_t>("wide_fit_size", improved);
   }
   else
     throw std::invalid_argument("nonlocal_position_smooth_point_set: unknown variant");
@@ -58,7 +59,8 @@ void reject_parameters_of_other_variant(CGAL::Nonlocal_smoothing::Variant varian
 // number of distinct points.
 inline void check_parameter_values(unsigned int k, unsigned int minimum_k, std::size_t n, std::size_t largest_n,
                                    unsigned int iterations, double radius, double theta,
-                                   CGAL::Nonlocal_smoothing::Iteration_scheme scheme, unsigned int window)
+                                   CGAL::Nonlocal_smoothing::Iteration_scheme scheme, unsigned int window,
+                                   unsigned int wide_k = 0)
 {
   using CGAL::Nonlocal_smoothing::Iteration_scheme;
   const std::string who = "nonlocal_position_smooth_point_set: ";
@@ -80,6 +82,13 @@ inline void check_parameter_values(unsigned int k, unsigned int minimum_k, std::
     throw std::invalid_argument(who + "unknown iteration_scheme");
   if(window < k)
     throw std::invalid_argument(who + "peer_window_size must be at least number_of_neighbors");
+  if(wide_k != 0 && wide_k <= k)
+    throw std::invalid_argument(who + "wide_fit_size must be 0 or larger than number_of_neighbors");
+  if(wide_k != 0 && n <= wide_k)
+    throw std::invalid_argument(who + "need more than wide_fit_size = " + std::to_string(wide_k) +
+                                " distinct points, got " + std::to_string(n));
+  if(wide_k != 0 && radius > 0.)
+    throw std::invalid_argument(who + "wide_fit_size applies to k-nearest patches: it cannot be combined with neighbor_radius");
 }
 
 } // namespace internal
