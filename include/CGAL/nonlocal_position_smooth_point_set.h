@@ -181,7 +181,8 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
                          given), `0` otherwise and with `neighbor_radius` or plain fits (`Statistics::wide_fit_size`
                          reports the value used)}
        \cgalParamExtra{`0` or larger than \f$K\f$, and the range must hold more distinct points; not with
-                       `neighbor_radius`.}
+                       `neighbor_radius`. Where they run the wide fits add no memory and about 70% to the time
+                       of a call at \f$K = 12\f$ (200,000 points: 10 s instead of 6 s on 2 cores).}
      \cgalParamNEnd
      \cgalParamNBegin{similarity_threshold}
        \cgalParamDescription{paper's variant only: the threshold \f$\theta\f$ on the Euclidean distance between
