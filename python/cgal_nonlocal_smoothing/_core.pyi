@@ -36,6 +36,7 @@ class Statistics(TypedDict):
     number_of_neighbors: int
     peer_window_size: int
     sheet_following_fits: bool
+    wide_fit_size: int
     similarity_threshold: float
     bounding_box_diagonal: float
     iterations_done: int
