@@ -72,7 +72,16 @@ void test_one_tile_is_the_single_run(const std::vector<Point>& input)
     tiled, input.size(), NLP::number_of_neighbors(k));
   CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(single, NLP::number_of_neighbors(k));
   NL_CHECK(st.number_of_tiles == 1 && st.points_in_halos == 0);
+  NL_CHECK(st.wide_fit_size == 4 * k); // K = 12: the wide fits of 48 points, as in the single run
   NL_CHECK(tiled == single);
+  // The wide fits switched off reach the tiles too.
+  std::vector<Point> tiled_off = input, single_off = input;
+  const auto off = NLP::combine(NLP::number_of_neighbors(k), NLP::wide_fit_size(0u));
+  const NL::Statistics so = CGAL::nonlocal_position_smooth_point_set_in_tiles<CGAL::Sequential_tag>(
+    tiled_off, input.size(), off);
+  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(single_off, off);
+  NL_CHECK(so.wide_fit_size == 0);
+  NL_CHECK(tiled_off == single_off && tiled_off != tiled);
 }
 
 void test_eight_tiles(const std::vector<Point>& input)

@@ -15,6 +15,7 @@
 #include <CGAL/Nonlocal_smoothing/internal/tile_settings.h>
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -41,6 +42,7 @@ inline auto tile_parameters(const Tile_settings& s, double radius, const std::fu
            CGAL::parameters::number_of_iterations(s.iterations).neighbor_radius(radius).callback(callback),
            CGAL::Nonlocal_smoothing::parameters::number_of_neighbors(s.k),
            CGAL::Nonlocal_smoothing::parameters::peer_window_size(s.window),
+           CGAL::Nonlocal_smoothing::parameters::wide_fit_size(s.wide_k),
            CGAL::Nonlocal_smoothing::parameters::sheet_following(s.sheet_fits ? Sheet_following::ALWAYS
                                                                              : Sheet_following::NEVER));
 }
@@ -89,15 +91,15 @@ inline double neighbor_radius_quantile(const Neighbor_index& index, const std::v
 // The settings of a run in tiles of a cloud of `n` points, measured on `sample` (the core points of
 // one tile, in the input's units): whether the fits follow the sheets and the improved variant's
 // default K from its pilot on that tile (as the public function measures them on the whole cloud,
-// with the paper's table for n points), the default window 5K, the wide fits' patch as the public
-// function chooses it for that K (sheet fits, no `radius`), and the halo of
+// with the paper's table for n points), the default window 5K, the wide fits' patch as given or as
+// the public function chooses it for that K (sheet fits, no `radius`), and the halo of
 // `tile_halo_width()` at the measured window and patch radii (the wide patch's, where there is one).
 // `k` or `window` 0 means the default.
 template <typename ConcurrencyTag>
 Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, std::size_t n, unsigned int k,
                                     unsigned int window, unsigned int iterations,
                                     Sheet_following sheet_following = Sheet_following::FROM_DATA,
-                                    double radius = 0.)
+                                    double radius = 0., std::optional<unsigned int> wide_k = std::nullopt)
 {
   Normalized_frame frame(sample.begin(), sample.end(), CGAL::Identity_property_map<Eigen::Vector3d>());
   const std::vector<Eigen::Vector3d> positions = distinct_positions(frame.take_points()).points;
@@ -106,7 +108,7 @@ Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, 
   s.sheet_fits = sheet_fits_chosen(sheet_following, positions, index, CGAL::Nonlocal_smoothing::default_number_of_neighbors(n));
   s.k = k != 0 ? k : default_patch_size<ConcurrencyTag>(Variant::IMPROVED, s.sheet_fits, positions, &index, n);
   s.window = window != 0 ? window : CGAL::Nonlocal_smoothing::default_peer_window_size(s.k);
-  s.wide_k = s.sheet_fits && radius == 0. ? Wide_fit_rule().wide_size(s.k, n) : 0u;
+  s.wide_k = wide_k ? *wide_k : (s.sheet_fits && radius == 0. ? Wide_fit_rule().wide_size(s.k, n) : 0u);
   s.iterations = iterations;
   s.window_radius = frame.to_input_length(neighbor_radius_quantile(index, positions, s.window));
   s.patch_radius = frame.to_input_length(neighbor_radius_quantile(index, positions, (std::max)(s.k, s.wide_k)));
@@ -148,8 +150,9 @@ Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, 
    \param tile_points the most points in a tile's core
    \param np the named parameters of `nonlocal_position_smooth_point_set()` that the improved
              variant reads: `point_map`, `geom_traits`, `number_of_neighbors`, `neighbor_radius`,
-             `number_of_iterations`, `peer_window_size`, `callback` (called with the progress of
-             the whole run; a `false` leaves every point unchanged).
+             `number_of_iterations`, `peer_window_size`, `sheet_following`, `wide_fit_size`,
+             `callback` (called with the progress of the whole run; a `false` leaves every point
+             unchanged).
 
    \returns the number of tiles and halo points, \f$K\f$, the window and the mean displacement;
             per-iteration statistics are those of the tiles and are not returned.
@@ -193,6 +196,9 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
                                                    Nonlocal_smoothing::default_number_of_iterations(variant));
   const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
                                                          typename Kernel::FT(0)));
+  std::optional<unsigned int> wide_k;
+  if(!parameters::is_default_parameter<NamedParameters, NLnp::wide_fit_size_t>::value)
+    wide_k = choose_parameter(get_parameter(np, NLnp::wide_fit_size), 0u);
   const std::function<bool(double)> callback = choose_parameter(get_parameter(np, internal_np::callback),
                                                                 std::function<bool(double)>());
 
@@ -217,7 +223,7 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
   const NL::Tile_settings settings = NL::measure_tile_settings<ConcurrencyTag>(
     NL::largest_core([&coords](const auto& f) { std::for_each(coords.begin(), coords.end(), f); },
                      Tiling(sample, stride, tile_points, 0.)),
-    n, k, window, iterations, sheet_following, radius);
+    n, k, window, iterations, sheet_following, radius, wide_k);
   if(tile_points < 2 * std::size_t(settings.window + 1))
     throw std::invalid_argument(who + "tile_points must be at least twice the peer window + 1 (" +
                                 std::to_string(2 * std::size_t(settings.window + 1)) + ")");
