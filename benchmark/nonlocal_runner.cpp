@@ -22,7 +22,7 @@ const std::vector<std::pair<std::string, std::string> >& option_of_key()
   static const std::vector<std::pair<std::string, std::string> > keys = {
     {"variant", "variant"}, {"K", "neighbors"}, {"iters", "iterations"}, {"radius", "radius"},
     {"window", "peer-window"}, {"theta", "theta"}, {"scheme", "scheme"}, {"cap", "max-similar"},
-    {"descriptor_frame", "descriptor-frame"}, {"sheet_fits", "sheet-fits"}};
+    {"descriptor_frame", "descriptor-frame"}, {"sheet_fits", "sheet-fits"}, {"wide", "wide-fit-size"}};
   return keys;
 }
 

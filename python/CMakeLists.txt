@@ -23,7 +23,9 @@ pybind11_add_module(nonlocal_smoothing_python MODULE NO_EXTRAS
   # smooth_tiled() reads and writes its files with the tool's code (CGAL's PLY reader and writer).
   ${PROJECT_SOURCE_DIR}/tools/src/point_set_io.cpp
   ${PROJECT_SOURCE_DIR}/tools/src/tile_files.cpp)
-target_include_directories(nonlocal_smoothing_python PRIVATE ${PROJECT_SOURCE_DIR}/tools/src)
+# The tool's sources, and the header-only part of the support code (optional named parameters).
+target_include_directories(nonlocal_smoothing_python PRIVATE ${PROJECT_SOURCE_DIR}/tools/src
+  ${PROJECT_SOURCE_DIR}/support/include)
 set_target_properties(nonlocal_smoothing_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${_package_dir})

@@ -442,7 +442,15 @@ static void variants_and_their_parameters()
     std::vector<Point> w = pts;
     const NL::Statistics sw = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(w, NLP::wide_fit_size(0u));
     NL_CHECK(sw.wide_fit_size == 0 && max_distance(w, a) > 0. && sphere_error(w) < 0.75 * before);
+    for(const NL::Iteration_statistics& it : sw.iterations)
+      NL_CHECK(it.wide_fits_adopted == 0);
+    // On the smooth sphere most points take their wide fit, and none is counted twice.
+    for(const NL::Iteration_statistics& it : st.iterations)
+      NL_CHECK(it.wide_fits_adopted > pts.size() / 2 && it.wide_fits_adopted <= pts.size());
   }
+  else
+    for(const NL::Iteration_statistics& it : st.iterations)
+      NL_CHECK(it.wide_fits_adopted == 0);
   std::vector<Point> d = pts;
   CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(d, NLP::peer_window_size(100u));
   NL_CHECK(max_distance(d, a) > 0. && sphere_error(d) < 0.75 * before);

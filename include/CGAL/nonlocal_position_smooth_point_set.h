@@ -179,7 +179,8 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
        \cgalParamType{unsigned int}
        \cgalParamDefault{\f$4K\f$ where \f$K \leq 16\f$ (from the data: noise below about 0.4 point spacing, or
                          given), `0` otherwise and with `neighbor_radius` or plain fits (`Statistics::wide_fit_size`
-                         reports the value used)}
+                         reports the value used, `Iteration_statistics::wide_fits_adopted` how many points took
+                         their wide fit)}
        \cgalParamExtra{`0` or larger than \f$K\f$, and the range must hold more distinct points; not with
                        `neighbor_radius`. Where they run the wide fits add no memory and about 70% to the time
                        of a call at \f$K = 12\f$ (200,000 points: 10 s instead of 6 s on 2 cores).}

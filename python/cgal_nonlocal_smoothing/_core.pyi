@@ -27,6 +27,7 @@ class IterationStatistics(TypedDict):
     max_similar_patches: int
     mean_displacement: float
     max_displacement: float
+    wide_fits_adopted: int
     times: StageTimes
 
 class Statistics(TypedDict):
@@ -57,6 +58,7 @@ def smooth(
     radius: Optional[float] = None,
     peer_window: Optional[int] = None,
     sheet_fits: Optional[Literal["auto", "always", "never"]] = None,
+    wide_fit_size: Optional[int] = None,
     theta: Optional[float] = None,
     scheme: Optional[Literal[1, 2]] = None,
     max_similar: Optional[int] = None,
@@ -75,6 +77,7 @@ def smooth(
     radius: Optional[float] = None,
     peer_window: Optional[int] = None,
     sheet_fits: Optional[Literal["auto", "always", "never"]] = None,
+    wide_fit_size: Optional[int] = None,
     theta: Optional[float] = None,
     scheme: Optional[Literal[1, 2]] = None,
     max_similar: Optional[int] = None,

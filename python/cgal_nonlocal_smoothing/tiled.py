@@ -23,12 +23,12 @@ _ENTRY = np.dtype([("index", "<u8"), ("xyz", "<f8", (3,))])
 _CORE = np.uint64(1) << np.uint64(63)
 
 
-def _smooth_tile(tile_path, result_path, k, peer_window, sheet_fits, iterations, threads):
+def _smooth_tile(tile_path, result_path, k, peer_window, sheet_fits, wide_fit_size, iterations, threads):
     """One Dask task: smooths a tile file into its result file; returns the summed displacement."""
     entries = np.fromfile(tile_path, dtype=_ENTRY)
     points = np.ascontiguousarray(entries["xyz"])
-    smoothed = smooth(points, k=k, peer_window=peer_window, sheet_fits=sheet_fits, iterations=iterations,
-                      threads=threads)
+    smoothed = smooth(points, k=k, peer_window=peer_window, sheet_fits=sheet_fits, wide_fit_size=wide_fit_size,
+                      iterations=iterations, threads=threads)
     core = (entries["index"] & _CORE) != 0
     result = entries[core]
     result["xyz"] = smoothed[core]
@@ -40,7 +40,7 @@ def _smooth_tile(tile_path, result_path, k, peer_window, sheet_fits, iterations,
 
 
 def smooth_tiled(input_path, output_path, *, client=None, tile_points=1_000_000, k=None, peer_window=None,
-                 iterations=None, threads_per_task=None, binary=None, retries=2):
+                 wide_fit_size=None, iterations=None, threads_per_task=None, binary=None, retries=2):
     """Smooths the PLY file ``input_path`` into the PLY file ``output_path`` in tiles, one Dask task a tile.
 
     Parameters
@@ -50,9 +50,9 @@ def smooth_tiled(input_path, output_path, *, client=None, tile_points=1_000_000,
         2 single-threaded workers, closed at the end.
     tile_points : int
         The most core points of a tile (each is read with its halo).
-    k, peer_window, iterations : int or None
-        The improved variant's parameters; None for the defaults, measured once for all tiles (as is
-        the choice of the sheet-following fits, ``sheet_fits`` of ``smooth()``).
+    k, peer_window, wide_fit_size, iterations : int or None
+        The improved variant's parameters (as in ``smooth()``); None for the defaults, measured once
+        for all tiles (as is the choice of the sheet-following fits, ``sheet_fits`` of ``smooth()``).
     threads_per_task : int or None
         Threads of each task's smooth() (None: all cores of its worker).
     binary : bool or None
@@ -61,7 +61,7 @@ def smooth_tiled(input_path, output_path, *, client=None, tile_points=1_000_000,
         How often Dask retries a failed task.
 
     Returns a dict: the points, tiles, halo points, K, peer window, the sheet fits ("always" or
-    "never"), iterations, halo width and the mean displacement. Only x, y, z are written (doubles). The tiles' files go to a hidden scratch
+    "never"), the wide fits' patch (0 for none), iterations, halo width and the mean displacement. Only x, y, z are written (doubles). The tiles' files go to a hidden scratch
     directory next to the output, which the workers must see (a shared file system on a cluster);
     it is removed at the end. A tile that fails for good raises its error, and no output is
     written. Raises OSError on an unreadable input and ValueError on bad parameters.
@@ -83,11 +83,11 @@ def smooth_tiled(input_path, output_path, *, client=None, tile_points=1_000_000,
     scratch = tempfile.mkdtemp(prefix="." + os.path.basename(output_path) + ".nonlocal-tiles-",
                                dir=os.path.dirname(output_path))
     try:
-        plan = _plan_tiles(input_path, scratch, int(tile_points), k, peer_window, int(iterations))
+        plan = _plan_tiles(input_path, scratch, int(tile_points), k, peer_window, wide_fit_size, int(iterations))
         tiles = len(plan["reach"])
         futures = [client.submit(_smooth_tile, os.path.join(scratch, "tile-%d.bin" % t),
                                  os.path.join(scratch, "result-%d.bin" % t), plan["k"], plan["peer_window"],
-                                 plan["sheet_fits"], plan["iterations"], threads_per_task, key="nonlocal-tile-%d-%s" % (t, scratch),
+                                 plan["sheet_fits"], plan["wide_fit_size"], plan["iterations"], threads_per_task, key="nonlocal-tile-%d-%s" % (t, scratch),
                                  retries=retries, pure=False)
                    for t in range(tiles)]
         displacement = 0.
@@ -107,5 +107,6 @@ def smooth_tiled(input_path, output_path, *, client=None, tile_points=1_000_000,
             own_cluster.close()
     n = plan["points"]
     return {"points": n, "tiles": tiles, "points_in_halos": sum(plan["reach"]) - n, "k": plan["k"],
-            "peer_window": plan["peer_window"], "sheet_fits": plan["sheet_fits"], "iterations": plan["iterations"], "halo": plan["halo"],
+            "peer_window": plan["peer_window"], "sheet_fits": plan["sheet_fits"], "wide_fit_size": plan["wide_fit_size"],
+            "iterations": plan["iterations"], "halo": plan["halo"],
             "mean_displacement": displacement / n, "dropped": plan["dropped"]}

@@ -150,7 +150,8 @@ py::dict to_dict(const Statistics& s)
                                "min_similar_patches"_a = it.min_similar_patches,
                                "max_similar_patches"_a = it.max_similar_patches,
                                "mean_displacement"_a = it.mean_displacement,
-                               "max_displacement"_a = it.max_displacement, "times"_a = to_dict(it.times)));
+                               "max_displacement"_a = it.max_displacement,
+                               "wide_fits_adopted"_a = it.wide_fits_adopted, "times"_a = to_dict(it.times)));
   return py::dict("variant"_a = variant_name(s.variant), "number_of_points"_a = s.number_of_points,
                   "number_of_distinct_points"_a = s.number_of_distinct_points,
                   "number_of_neighbors"_a = s.number_of_neighbors, "peer_window_size"_a = s.peer_window_size,
@@ -196,7 +197,7 @@ Statistics smooth_rows_of(const Rows& rows, const Request& request, const std::f
 
 py::object smooth(const py::object& points, const py::object& variant, const py::object& k,
                   const py::object& iterations, const py::object& radius, const py::object& peer_window,
-                  const py::object& sheet_fits, const py::object& theta, const py::object& scheme, const py::object& max_similar,
+                  const py::object& sheet_fits, const py::object& wide_fit_size, const py::object& theta, const py::object& scheme, const py::object& max_similar,
                   const py::object& descriptor_frame, const py::object& threads, const py::object& progress,
                   bool return_statistics)
 {
@@ -207,6 +208,7 @@ py::object smooth(const py::object& points, const py::object& variant, const py:
   r.neighbor_radius = optional_number(radius, "radius");
   r.peer_window_size = optional_integer<unsigned int>(peer_window, "peer_window", "peer_window_size");
   r.sheet_following = parse_sheet_fits(sheet_fits);
+  r.wide_fit_size = optional_integer<unsigned int>(wide_fit_size, "wide_fit_size", "wide_fit_size");
   r.similarity_threshold = optional_number(theta, "theta");
   r.iteration_scheme = parse_scheme(scheme);
   r.maximum_similar_patches = optional_integer<std::size_t>(max_similar, "max_similar", "maximum_similar_patches");
@@ -240,7 +242,7 @@ py::object smooth(const py::object& points, const py::object& variant, const py:
   return std::move(result);
 }
 
-const char* smooth_doc = R"doc(smooth(points, *, variant="default", k=None, iterations=None, radius=None, peer_window=None, sheet_fits=None, theta=None, scheme=None, max_similar=None, descriptor_frame=None, threads=None, progress=None, return_statistics=False)
+const char* smooth_doc = R"doc(smooth(points, *, variant="default", k=None, iterations=None, radius=None, peer_window=None, sheet_fits=None, wide_fit_size=None, theta=None, scheme=None, max_similar=None, descriptor_frame=None, threads=None, progress=None, return_statistics=False)
 
 Remove noise from a 3D point cloud while keeping its sharp features, with
 CGAL::nonlocal_position_smooth_point_set(); returns the smoothed points.
@@ -272,6 +274,12 @@ sheet_fits : {"auto", "always", "never"}, optional
     Improved variant only: sheet_following, whether the fits follow each
     point's own sheet (keeping thin walls apart). Default "auto": they do
     unless the measured noise is above 2 point spacings.
+wide_fit_size : int, optional
+    Improved variant with the sheet fits only: each point is also fitted on
+    its wide_fit_size nearest points, and that fit replaces its own where
+    the two agree within the noise (0: none; otherwise > K). Default: 4K
+    where K <= 16, none above and with a radius. Where they run the wide
+    fits add about 70% to the time.
 theta : float, optional
     Paper's variant only: similarity_threshold (> 0), in the frame where the
     bounding-box diagonal is 1. Default 0.01.
@@ -299,8 +307,8 @@ Raises
 ------
 ValueError
     Bad input or parameter, with the C++ library's message (empty input, not
-    more than K distinct points, K < 3, a peer window smaller than K,
-    theta <= 0, zero iterations, a negative radius, NaN or infinite
+    more than K distinct points, K < 3, a peer window smaller than K, a
+    wide fit size not above K or not below the distinct points, theta <= 0, zero iterations, a negative radius, NaN or infinite
     coordinates, all points identical, a parameter of the other variant);
     also a wrong shape, string choice or an integer out of the C++ type's range.
 TypeError
@@ -329,7 +337,8 @@ PYBIND11_MODULE(_core, m)
   py::register_exception<NLpy::Cancelled>(m, "Cancelled");
   m.def("smooth", &NLpy::smooth, py::arg("points"), py::kw_only(), py::arg("variant") = "default",
         py::arg("k") = py::none(), py::arg("iterations") = py::none(), py::arg("radius") = py::none(),
-        py::arg("peer_window") = py::none(), py::arg("sheet_fits") = py::none(), py::arg("theta") = py::none(), py::arg("scheme") = py::none(),
+        py::arg("peer_window") = py::none(), py::arg("sheet_fits") = py::none(),
+        py::arg("wide_fit_size") = py::none(), py::arg("theta") = py::none(), py::arg("scheme") = py::none(),
         py::arg("max_similar") = py::none(), py::arg("descriptor_frame") = py::none(),
         py::arg("threads") = py::none(), py::arg("progress") = py::none(), py::arg("return_statistics") = false,
         NLpy::smooth_doc);

@@ -30,6 +30,7 @@ struct Request
   // The improved variant's.
   std::optional<unsigned int> peer_window_size;
   std::optional<Sheet_following> sheet_following;
+  std::optional<unsigned int> wide_fit_size;
   // The paper's. The scheme is kept as its number so that a wrong one reaches the library's check.
   std::optional<double> similarity_threshold;
   std::optional<int> iteration_scheme;

@@ -8,6 +8,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/nonlocal_position_smooth_point_set.h>
+#include <CGAL/Nonlocal_smoothing/support/optional_parameter.h>
 
 #include <boost/property_map/property_map.hpp>
 #include <boost/range/irange.hpp>
@@ -45,28 +46,11 @@ struct Row_point_map
   }
 };
 
-namespace detail {
-
-namespace NLP = CGAL::Nonlocal_smoothing::parameters;
-
-// Continues with `np` plus `make(*value)` if the value was given, with `np` alone otherwise: a
-// parameter left out gets the library's default, whatever it is. Each optional parameter doubles
-// the instantiations of the (cheap) top-level function, not of the pipelines.
-template <typename T, typename Make, typename NP, typename Next>
-Statistics with_optional(const std::optional<T>& value, Make make, const NP& np, Next next)
-{
-  if(value)
-    return next(NLP::combine(np, make(*value)));
-  return next(np);
-}
-
-} // namespace detail
-
 template <typename ConcurrencyTag, typename Scalar>
 Statistics smooth_rows(Scalar* rows, std::size_t n, const Request& r, const std::function<bool(double)>& callback)
 {
   namespace NLP = CGAL::Nonlocal_smoothing::parameters;
-  using detail::with_optional;
+  using CGAL::Nonlocal_smoothing::support::with_optional;
   auto points = boost::irange(std::size_t(0), n);
   const Row_point_map<Scalar> map{rows};
   auto run = [&](const auto& np) { return CGAL::nonlocal_position_smooth_point_set<ConcurrencyTag>(points, np); };
@@ -93,8 +77,11 @@ Statistics smooth_rows(Scalar* rows, std::size_t n, const Request& r, const std:
     if(r.descriptor_frame)
       return run(NLP::combine(common, NLP::descriptor_frame(*r.descriptor_frame)));
     const auto improved = NLP::combine(common, NLP::sheet_following(r.sheet_following.value_or(Sheet_following::FROM_DATA)));
-    return with_optional(r.number_of_neighbors, k, improved, [&](const auto& np) {
-      return with_optional(r.peer_window_size, [](unsigned int v) { return NLP::peer_window_size(v); }, np, run);
+    return with_optional(r.number_of_neighbors, k, improved, [&](const auto& with_k) {
+      return with_optional(r.peer_window_size, [](unsigned int v) { return NLP::peer_window_size(v); }, with_k,
+                           [&](const auto& with_window) {
+        return with_optional(r.wide_fit_size, [](unsigned int v) { return NLP::wide_fit_size(v); }, with_window, run);
+      });
     });
   }
 
@@ -102,6 +89,8 @@ Statistics smooth_rows(Scalar* rows, std::size_t n, const Request& r, const std:
     return run(NLP::combine(common, NLP::peer_window_size(*r.peer_window_size)));
   if(r.sheet_following)
     return run(NLP::combine(common, NLP::sheet_following(*r.sheet_following)));
+  if(r.wide_fit_size)
+    return run(NLP::combine(common, NLP::wide_fit_size(*r.wide_fit_size)));
   // Any int is a value of Iteration_scheme's underlying type; the library rejects unknown ones.
   const auto paper = NLP::combine(
     common,

@@ -32,7 +32,7 @@ py::dict plan_to_dict(const T::Tile_plan& plan)
 {
   return py::dict("points"_a = plan.points, "binary_input"_a = plan.binary_input, "dropped"_a = plan.dropped,
                   "tile_points"_a = plan.tile_points, "k"_a = plan.settings.k, "peer_window"_a = plan.settings.window,
-                  "sheet_fits"_a = plan.settings.sheet_fits ? "always" : "never",
+                  "sheet_fits"_a = plan.settings.sheet_fits ? "always" : "never", "wide_fit_size"_a = plan.settings.wide_k,
                   "iterations"_a = plan.settings.iterations, "halo"_a = plan.settings.halo, "reach"_a = plan.reach);
 }
 
@@ -45,7 +45,8 @@ T::Tile_plan plan_from_dict(const py::dict& d)
 }
 
 py::dict plan_tiles(const std::string& input, const std::string& dir, std::size_t tile_points,
-                    std::optional<unsigned int> k, std::optional<unsigned int> peer_window, unsigned int iterations)
+                    std::optional<unsigned int> k, std::optional<unsigned int> peer_window,
+                    std::optional<unsigned int> wide_fit_size, unsigned int iterations)
 {
   T::Tile_request request;
   request.tile_points = tile_points;
@@ -58,7 +59,8 @@ py::dict plan_tiles(const std::string& input, const std::string& dir, std::size_
 #else
       typedef CGAL::Sequential_tag Tag;
 #endif
-      return internal::measure_tile_settings<Tag>(core, n, k.value_or(0u), peer_window.value_or(0u), iterations);
+      return internal::measure_tile_settings<Tag>(core, n, k.value_or(0u), peer_window.value_or(0u), iterations,
+                                                  Sheet_following::FROM_DATA, 0., wide_fit_size);
     });
   }
   return plan_to_dict(plan);
@@ -88,7 +90,7 @@ void bind_tiles(py::module_& m)
     }
   });
   m.def("_plan_tiles", &plan_tiles, py::arg("input"), py::arg("dir"), py::arg("tile_points"), py::arg("k"),
-        py::arg("peer_window"), py::arg("iterations"),
+        py::arg("peer_window"), py::arg("wide_fit_size"), py::arg("iterations"),
         "Cuts the PLY file `input` into tiles and writes their files into `dir` (the first step of "
         "smooth_tiled()); returns the plan as a dict.");
   m.def("_assemble_tiles", &assemble_tiles, py::arg("dir"), py::arg("plan"), py::arg("output"), py::arg("binary"),

@@ -57,6 +57,10 @@ def test_all_points_identical():
     (dict(radius=np.inf), "neighbor_radius must be non-negative and finite"),
     (dict(k=10, peer_window=9), "peer_window_size must be at least number_of_neighbors"),
     (dict(peer_window=11), "peer_window_size must be at least number_of_neighbors"),  # default K >= 12
+    (dict(k=10, wide_fit_size=10), "wide_fit_size must be 0 or larger than number_of_neighbors"),
+    (dict(wide_fit_size=5), "wide_fit_size must be 0 or larger than number_of_neighbors"),  # default K >= 12
+    (dict(k=10, wide_fit_size=40, radius=0.1),
+     "wide_fit_size applies to k-nearest patches: it cannot be combined with neighbor_radius"),
     (dict(variant="paper", theta=0.0), "similarity_threshold must be positive and finite"),
     (dict(variant="paper", theta=-1), "similarity_threshold must be positive and finite"),
     (dict(variant="paper", theta=np.inf), "similarity_threshold must be positive and finite"),
@@ -86,6 +90,11 @@ def test_parameters_of_the_paper_variant_are_rejected_by_the_improved_one(varian
 def test_the_peer_window_is_rejected_by_the_paper_variant():
     raises_exactly(ValueError, LIB + "peer_window_size is a parameter of the improved variant (Variant::IMPROVED) only",
                    noisy_cube(200), variant="paper", peer_window=250)
+
+
+def test_the_wide_fits_are_rejected_by_the_paper_variant():
+    raises_exactly(ValueError, LIB + "wide_fit_size is a parameter of the improved variant (Variant::IMPROVED) only",
+                   noisy_cube(200), variant="paper", wide_fit_size=40)
 
 
 def test_the_sheet_fits_are_rejected_by_the_paper_variant():

@@ -33,6 +33,24 @@ def test_the_default_call_reports_the_library_defaults():
         assert times["total"] == pytest.approx(sum(v for k, v in times.items() if k != "total"))
         assert 0 < it["mean_displacement"] <= it["max_displacement"]
         assert it["min_similar_patches"] <= it["mean_similar_patches"] <= it["max_similar_patches"]
+        assert 0 <= it["wide_fits_adopted"] <= stats["number_of_distinct_points"]
+        if stats["wide_fit_size"] == 0:
+            assert it["wide_fits_adopted"] == 0
+
+
+def test_the_wide_fits_can_be_sized_or_switched_off():
+    points = noisy_cube(600)
+    default, stats = smooth(points, k=12, return_statistics=True)
+    assert stats["wide_fit_size"] == 48
+    # On the cube's flat faces most points take their wide fit.
+    assert all(it["wide_fits_adopted"] > 300 for it in stats["iterations"])
+    assert np.array_equal(default, smooth(points, k=12, wide_fit_size=48))
+    narrow, narrow_stats = smooth(points, k=12, wide_fit_size=0, return_statistics=True)
+    assert narrow_stats["wide_fit_size"] == 0
+    assert all(it["wide_fits_adopted"] == 0 for it in narrow_stats["iterations"])
+    assert not np.array_equal(default, narrow)
+    other, other_stats = smooth(points, k=12, wide_fit_size=30, return_statistics=True)
+    assert other_stats["wide_fit_size"] == 30 and not np.array_equal(default, other)
 
 
 def test_the_paper_variant_and_duplicates():

@@ -77,7 +77,23 @@ def test_equals_the_tool_and_the_single_run(cluster, sheet):
     # The few largest differences are points at the wide fits' threshold, taken in one run and not
     # in the other: the two fits are up to 1.5 sigma apart at K = 12 (the library's wide_fits.h).
     assert np.median(distance) < 0.02 and np.percentile(distance, 99) < 0.1 and distance.max() < 2.0
+    assert report["wide_fit_size"] == 48
     assert not [f for f in os.listdir(d) if "nonlocal-tiles" in f]
+
+
+def test_without_wide_fits_equals_the_tool_and_stays_close_to_the_single_run(cluster, sheet):
+    d, points, _ = sheet
+    tool = os.environ["NONLOCAL_SMOOTH_TOOL"]
+    subprocess.run([tool, str(d / "sheet.ply"), str(d / "tool_narrow.ply"), "-k", "12", "--wide-fit-size", "0",
+                    "--tile-points", "1250", "--quiet"], check=True)
+    report = smooth_tiled(d / "sheet.ply", d / "dask_narrow.ply", client=cluster, tile_points=1250, k=12,
+                          wide_fit_size=0)
+    assert report["wide_fit_size"] == 0
+    result = read_ply(d / "dask_narrow.ply")
+    assert np.array_equal(result, read_ply(d / "tool_narrow.ply"))
+    # Without the wide fits' threshold the tiles differ from the single run by their statistics only.
+    distance = np.linalg.norm(result - smooth(points, k=12, wide_fit_size=0), axis=1) / SIGMA
+    assert np.median(distance) < 0.02 and np.percentile(distance, 99) < 0.1 and distance.max() < 0.5
 
 
 def test_a_killed_worker_changes_nothing(sheet):

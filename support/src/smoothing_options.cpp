@@ -3,6 +3,8 @@
 
 #include <CGAL/Nonlocal_smoothing/support/smoothing_options.h>
 
+#include <CGAL/Nonlocal_smoothing/internal/wide_fit_rule.h>
+
 #include <boost/program_options/errors.hpp>
 #include <boost/program_options/parsers.hpp>
 
@@ -152,7 +154,12 @@ po::options_description improved_variant_options()
       std::to_string(default_peer_window_size(1)) + "K)").c_str())
     ("sheet-fits", po::value<std::string>()->value_name("S"),
      "fits follow each point's own sheet, keeping thin walls apart: auto (the default: unless the "
-     "measured noise is above 2 point spacings), always or never");
+     "measured noise is above 2 point spacings), always or never")
+    ("wide-fit-size", po::value<std::string>()->value_name("W"),
+     ("with the sheet fits, each point is also fitted on its W nearest points, and that fit is used where "
+      "it agrees with the patch's own (0 = none; default " + std::to_string(internal::Wide_fit_rule().factor) +
+      "K where K <= " + std::to_string(internal::Wide_fit_rule().up_to) + ", none above or with --radius; about 70% "
+      "more time where it runs)").c_str());
   return d;
 }
 
@@ -202,6 +209,8 @@ bool set_smoothing_option(Smoothing_options& o, const std::string& name, const s
     o.iterations = static_cast<unsigned int>(parse_unsigned(written, value, 1, max_iterations));
   else if(name == "peer-window")
     o.peer_window = static_cast<unsigned int>(parse_unsigned(written, value, 3, max_peer_window));
+  else if(name == "wide-fit-size")
+    o.wide_fit_size = static_cast<unsigned int>(parse_unsigned(written, value, 0, max_peer_window));
   else if(name == "sheet-fits")
   {
     const std::string v = parse_choice(written, value, {"auto", "always", "never"});
@@ -252,11 +261,21 @@ void check_smoothing_options(const Smoothing_options& o)
     throw Option_error(written("peer-window") + " applies to the improved variant only, not to the paper's");
   else if(o.sheet_following)
     throw Option_error(written("sheet-fits") + " applies to the improved variant only, not to the paper's");
+  else if(o.wide_fit_size)
+    throw Option_error(written("wide-fit-size") + " applies to the improved variant only, not to the paper's");
   if(o.sequential && o.threads)
     throw Option_error(written("sequential") + " and " + written("threads") + " exclude each other");
   if(o.peer_window && o.neighbors && *o.peer_window < *o.neighbors)
     throw Option_error(written("peer-window") + ": the window (" + std::to_string(*o.peer_window) +
                        ") must hold at least the K = " + std::to_string(*o.neighbors) + " points of a patch");
+  if(o.wide_fit_size && *o.wide_fit_size != 0)
+  {
+    if(o.neighbors && *o.wide_fit_size <= *o.neighbors)
+      throw Option_error(written("wide-fit-size") + ": the wide patch (" + std::to_string(*o.wide_fit_size) +
+                         ") must be larger than K = " + std::to_string(*o.neighbors) + ", or 0 for none");
+    if(o.radius && *o.radius > 0.)
+      throw Option_error(written("wide-fit-size") + " is for k-nearest patches, not with " + written("radius"));
+  }
 }
 
 Command_line parse_command_line(const std::vector<std::string>& args, const po::options_description& description)

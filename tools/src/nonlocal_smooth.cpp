@@ -105,6 +105,14 @@ double seconds_since(std::chrono::steady_clock::time_point t)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// The improved variant's neighbourhoods, as both summaries print them.
+void print_improved_parameters(std::ostream& os, const NL::Statistics& st)
+{
+  os << ", peer window = " << st.peer_window_size << ", sheet fits = " << (st.sheet_following_fits ? "yes" : "no");
+  if(st.wide_fit_size != 0)
+    os << ", wide fits = " << st.wide_fit_size;
+}
+
 void print_summary(std::ostream& os, const T::Options& o, const NL::Statistics& st, double read_seconds,
                    double write_seconds, double total_seconds)
 {
@@ -137,11 +145,7 @@ void print_summary(std::ostream& os, const T::Options& o, const NL::Statistics& 
   if(paper)
     os << ", theta = " << st.similarity_threshold;
   else
-  {
-    os << ", peer window = " << st.peer_window_size << ", sheet fits = " << (st.sheet_following_fits ? "yes" : "no");
-    if(st.wide_fit_size != 0)
-      os << ", wide fits = " << st.wide_fit_size;
-  }
+    print_improved_parameters(os, st);
   os << ", iterations = " << st.iterations_done;
   if(paper)
     os << ", scheme = " << (s.scheme == NL::Iteration_scheme::REUSE_FIRST_SEARCH ? 2 : 1);
@@ -162,6 +166,14 @@ void print_summary(std::ostream& os, const T::Options& o, const NL::Statistics& 
   for(std::size_t i = 0; i < st.iterations.size(); ++i)
     os << (i ? ", " : "") << st.iterations[i].mean_similar_patches << " (iteration " << i + 1 << ", min "
        << st.iterations[i].min_similar_patches << ", max " << st.iterations[i].max_similar_patches << ")";
+  // The share of the points whose wide fit agreed with their own and replaced it.
+  if(!paper && st.wide_fit_size != 0 && st.number_of_distinct_points != 0)
+  {
+    os << "\n  wide fits taken        ";
+    for(std::size_t i = 0; i < st.iterations.size(); ++i)
+      os << (i ? ", " : "") << 100. * double(st.iterations[i].wide_fits_adopted) / double(st.number_of_distinct_points)
+         << "% (iteration " << i + 1 << ")";
+  }
   os << std::defaultfloat << std::setprecision(4) << "\n  mean displacement      " << st.mean_displacement << " (input units; "
      << 100. * st.mean_displacement / st.bounding_box_diagonal << "% of the bounding-box diagonal "
      << st.bounding_box_diagonal << ")\n";
@@ -187,10 +199,8 @@ void print_tiled_summary(std::ostream& os, const T::Options& o, const T::Tiled_r
   os << std::setprecision(4);
   os << "nonlocal_smooth: " << o.input << " -> " << o.output << " (in tiles)\n"
      << "  points                 " << st.number_of_points << "\n"
-     << "  parameters             K = " << st.number_of_neighbors << ", peer window = " << st.peer_window_size
-     << ", sheet fits = " << (st.sheet_following_fits ? "yes" : "no");
-  if(st.wide_fit_size != 0)
-    os << ", wide fits = " << st.wide_fit_size;
+     << "  parameters             K = " << st.number_of_neighbors;
+  print_improved_parameters(os, st);
   os << ", iterations = " << st.iterations_done << ", variant = improved\n"
      << "  tiles                  " << st.number_of_tiles << " of at most " << r.tile_points
      << " points, halo " << r.halo << " (input units), largest tile with its halo " << r.largest_tile

@@ -33,7 +33,8 @@ Tile_settings tile_settings_with(const std::vector<Eigen::Vector3d>& core, std::
   return CGAL::Nonlocal_smoothing::internal::measure_tile_settings<ConcurrencyTag>(
     core, n, options.neighbors.value_or(0u), options.peer_window.value_or(0u),
     options.iterations.value_or(CGAL::Nonlocal_smoothing::default_number_of_iterations(options.chosen_variant())),
-    options.sheet_following.value_or(CGAL::Nonlocal_smoothing::Sheet_following::FROM_DATA));
+    options.sheet_following.value_or(CGAL::Nonlocal_smoothing::Sheet_following::FROM_DATA),
+    options.radius.value_or(0.), options.wide_fit_size);
 }
 
 } // namespace nonlocal_smooth_tool

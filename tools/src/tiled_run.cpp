@@ -74,6 +74,7 @@ Tile_outcome smooth_tile_file(const std::string& dir, std::size_t t, const Tile_
   Smoothing_options tile_options = options;
   tile_options.neighbors = plan.settings.k;
   tile_options.peer_window = plan.settings.window;
+  tile_options.wide_fit_size = plan.settings.wide_k;
   tile_options.iterations = plan.settings.iterations;
   tile_options.sheet_following = plan.settings.sheet_fits ? CGAL::Nonlocal_smoothing::Sheet_following::ALWAYS
                                                           : CGAL::Nonlocal_smoothing::Sheet_following::NEVER;

@@ -104,7 +104,8 @@ help)
   run --help; expect_rc 0
   echo "$OUT" | grep -q "^Usage: nonlocal_smooth INPUT OUTPUT" || fail "no usage line"
   for o in --neighbors --threshold --iterations --scheme --max-similar --sequential --threads --variant \
-           --in-place --force --quiet --binary --ascii --version --radius --peer-window --theta --descriptor-frame; do
+           --in-place --force --quiet --binary --ascii --version --radius --peer-window --wide-fit-size --theta \
+           --descriptor-frame; do
     echo "$OUT" | grep -q -- "$o" || fail "--help does not mention $o"
   done
   # The default (improved) algorithm and its options first, then the paper's with its own.
@@ -326,6 +327,8 @@ summary)
   echo "$OUT" | grep -qF "K = 10, peer window = 50, sheet fits = yes, wide fits = 40, iterations = 2, variant = improved (default)" || fail "default summary: $OUT"
   echo "$OUT" | grep -q "theta = \|scheme = " && fail "theta or scheme reported for the improved variant: $OUT"
   echo "$OUT" | grep -qF "mean weighted peers" || fail "improved summary lacks the peer count: $OUT"
+  echo "$OUT" | grep -q "wide fits taken        [0-9.]*% (iteration 1), [0-9.]*% (iteration 2)$" ||
+    fail "improved summary lacks the share of wide fits taken: $OUT"
   # The choice of the fits can be forced; the paper's variant has no such fits.
   run "${SMALL[@]}" --sheet-fits never in.xyz plain.xyz; expect_rc 0
   echo "$OUT" | grep -qF "sheet fits = no" || fail "--sheet-fits never not reported: $OUT"
@@ -364,6 +367,13 @@ variants)
   run "${SMALL[@]}" --peer-window 30 in.xyz window.xyz; expect_rc 0
   echo "$OUT" | grep -qF "peer window = 30" || fail "peer window not reported: $OUT"
   cmp -s improved.xyz window.xyz && fail "--peer-window changed nothing"
+  # The wide fits: 4K by default at this K; another size, or none.
+  run "${SMALL[@]}" --wide-fit-size 25 in.xyz wide.xyz; expect_rc 0
+  echo "$OUT" | grep -qF "sheet fits = yes, wide fits = 25, iterations" || fail "wide fit size not reported: $OUT"
+  cmp -s improved.xyz wide.xyz && fail "--wide-fit-size 25 changed nothing"
+  run "${SMALL[@]}" --wide-fit-size 0 in.xyz narrow.xyz; expect_rc 0
+  echo "$OUT" | grep -qF "wide fit" && fail "--wide-fit-size 0 still reports wide fits: $OUT"
+  cmp -s improved.xyz narrow.xyz && fail "--wide-fit-size 0 changed nothing"
   run "${PAPER[@]}" --descriptor-frame input-axes in.xyz axes.xyz; expect_rc 0
   echo "$OUT" | grep -qF "descriptor frame = input-axes" || fail "descriptor frame not reported: $OUT"
   run "${PAPER[@]}" --max-similar 5 --radius 0.5 in.xyz capped.xyz; expect_rc 0
@@ -378,6 +388,15 @@ variants)
   expect_failure 2 "--peer-window applies to the improved variant only, not to the paper's$" \
     "${PAPER[@]}" --peer-window 30 in.xyz x.xyz
   expect_failure 2 "--peer-window: the window (9) must hold at least the K = 10 points" "${SMALL[@]}" --peer-window 9 in.xyz x.xyz
+  expect_failure 2 "--wide-fit-size applies to the improved variant only, not to the paper's$" \
+    "${PAPER[@]}" --wide-fit-size 40 in.xyz x.xyz
+  expect_failure 2 "--wide-fit-size: the wide patch (10) must be larger than K = 10, or 0 for none" \
+    "${SMALL[@]}" --wide-fit-size 10 in.xyz x.xyz
+  expect_failure 2 "--wide-fit-size is for k-nearest patches, not with --radius" \
+    "${SMALL[@]}" --wide-fit-size 40 --radius 0.5 in.xyz x.xyz
+  expect_failure 2 "--wide-fit-size: expected" "${SMALL[@]}" --wide-fit-size -1 in.xyz x.xyz
+  # With a default K the library checks the size against the K it measures.
+  expect_failure 1 "wide_fit_size must be 0 or larger than number_of_neighbors" --wide-fit-size 5 in.xyz x.xyz
   # A default K is at least 12: a smaller window is the library's error.
   expect_failure 1 "peer_window_size must be at least number_of_neighbors" --peer-window 11 in.xyz x.xyz
   [ ! -e x.xyz ] || fail "output written after a usage error"

@@ -661,6 +661,18 @@ void test_options()
                     "--peer-window applies to the improved variant only, not to the paper's"));
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "20", "--peer-window", "19"}), "must hold at least the K = 20"));
   NL_CHECK(T::parse_options({"a.ply", "b.ply", "-k", "20", "--peer-window", "20"}).smoothing.peer_window == 20u);
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--variant", "paper", "--wide-fit-size", "50"}),
+                    "--wide-fit-size applies to the improved variant only, not to the paper's"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "-k", "12", "--wide-fit-size", "12"}),
+                    "--wide-fit-size: the wide patch (12) must be larger than K = 12, or 0 for none"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--radius", "0.1", "--wide-fit-size", "40"}),
+                    "--wide-fit-size is for k-nearest patches, not with --radius"));
+  NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--wide-fit-size", "many"}), "--wide-fit-size: expected an integer"));
+  NL_CHECK(T::parse_options({"a.ply", "b.ply", "-k", "12", "--wide-fit-size", "13"}).smoothing.wide_fit_size == 13u);
+  // 0 switches the wide fits off, with any K and with a radius.
+  NL_CHECK(T::parse_options({"a.ply", "b.ply", "-k", "12", "--radius", "0.1", "--wide-fit-size", "0"})
+             .smoothing.wide_fit_size == 0u);
+  NL_CHECK(!T::parse_options({"a.ply", "b.ply"}).smoothing.wide_fit_size);
   NL_CHECK(T::parse_options({"--help", "--theta", "1"}).help);   // --help answers before the checks
 
   NL_CHECK(contains(usage_error({"a.ply", "b.ply", "--threads", "0"}), "--threads"));
@@ -673,7 +685,8 @@ void test_options()
 
   // --help: the default (improved) algorithm and its options first, then the paper's.
   const std::string help = T::usage_text();
-  for(const char* option : {"--neighbors", "--iterations", "--radius", "--variant", "--peer-window", "--theta",
+  for(const char* option : {"--neighbors", "--iterations", "--radius", "--variant", "--peer-window",
+                            "--sheet-fits", "--wide-fit-size", "--theta",
                             "--threshold", "--scheme", "--max-similar", "--descriptor-frame", "--threads",
                             "--sequential", "--binary", "--ascii", "--force", "--in-place", "--quiet", "--help",
                             "--version"})

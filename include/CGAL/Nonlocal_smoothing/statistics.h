@@ -34,6 +34,8 @@ struct Iteration_statistics
   std::size_t max_similar_patches = 0;    ///< maximum of \f$|T_i|\f$
   double mean_displacement = 0;           ///< mean distance a point moved
   double max_displacement = 0;            ///< largest distance a point moved
+  std::size_t wide_fits_adopted = 0;      ///< points whose wide fit replaced their own (improved variant,
+                                          ///< `wide_fit_size`); 0 where the wide fits did not run
   Stage_times times;
 };
 

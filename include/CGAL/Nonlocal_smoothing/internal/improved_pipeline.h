@@ -81,13 +81,15 @@ inline std::size_t improved_progress_units(const Improved_settings& settings)
 // unspecified. `peer_count[i]` receives the Kish effective number of peers of i, rounded.
 // `index` is the KD-tree of `positions`; it is freed after the patches and built again for the
 // update, and on return holds that second tree (or nothing, if the run was stopped before it).
+// `record` receives the stage times and the number of wide fits taken.
 template <typename ConcurrencyTag>
 bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::unique_ptr<const Neighbor_index>& index,
                         const Improved_settings& settings,
                         Progress<ConcurrencyTag>& progress, std::vector<Eigen::Vector3d>& updated,
                         std::vector<std::size_t>& peer_count,
-                        CGAL::Nonlocal_smoothing::Stage_times& times)
+                        CGAL::Nonlocal_smoothing::Iteration_statistics& record)
 {
+  CGAL::Nonlocal_smoothing::Stage_times& times = record.times;
   const unsigned int k = settings.k;
   const double radius = settings.radius;
   const std::size_t n = positions.size();
@@ -185,10 +187,10 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
   // frames: they compare patches of one scale).
   if(settings.wide_k > k && sheet.sigma > 0.)
   {
-    std::size_t adopted = 0;
     const double tolerance = wide_fit_tolerance(sheet.sigma, k, settings.wide_k, settings.wide_agreement_in_sds);
     if(!adopt_agreeing_wide_fits<ConcurrencyTag>(positions, *index, patches.visit_order, settings.wide_k, sheet,
-                                                 settings.tilts, tolerance, advance, frames, fits, adopted))
+                                                 settings.tilts, tolerance, advance, frames, fits,
+                                                 record.wide_fits_adopted))
       return false;
     times.frames += watch.lap();
   }
@@ -262,7 +264,7 @@ bool improved_pipeline(std::vector<Eigen::Vector3d>& positions, const Improved_s
     if(index == nullptr)
       index.reset(new Neighbor_index(positions));
     const double build = watch.lap();
-    if(!improved_iteration<ConcurrencyTag>(positions, index, settings, progress, updated, peer_count, is.times))
+    if(!improved_iteration<ConcurrencyTag>(positions, index, settings, progress, updated, peer_count, is))
       return false;
     index.reset();
     is.times.neighbors += build;

@@ -8,6 +8,7 @@
 #ifndef CGAL_NONLOCAL_SMOOTHING_SUPPORT_SMOOTH_WITH_OPTIONS_H
 #define CGAL_NONLOCAL_SMOOTHING_SUPPORT_SMOOTH_WITH_OPTIONS_H
 
+#include <CGAL/Nonlocal_smoothing/support/optional_parameter.h>
 #include <CGAL/Nonlocal_smoothing/support/smoothing_options.h>
 
 #include <CGAL/nonlocal_position_smooth_point_set.h>
@@ -20,9 +21,8 @@ namespace support {
 
 // Runs the filter with the options' values, the library's defaults standing in for those not given.
 // Named parameters are compile-time and the library rejects a parameter of the other variant, so
-// each variant has its own calls with exactly its parameters. The improved variant chooses its
-// neighbourhood from the data when K is not given (and its peer window from K), so K and the
-// window are passed only when given: four instantiations. The paper's variant gets its table K.
+// each variant has its own calls with exactly its parameters. The improved variant's K, peer
+// window and wide patch are passed only when given; the paper's variant gets its table K.
 // Throws std::invalid_argument (the library's) on bad input.
 template <typename ConcurrencyTag, typename PointRange, typename PointMap>
 Statistics smooth_with_options(PointRange& points, PointMap point_map, const Smoothing_options& o,
@@ -40,13 +40,13 @@ Statistics smooth_with_options(PointRange& points, PointMap point_map, const Smo
   {
     const auto improved = NLP::combine(common, NLP::sheet_following(o.sheet_following.value_or(Sheet_following::FROM_DATA)));
     const auto run = [&](const auto& np) { return CGAL::nonlocal_position_smooth_point_set<ConcurrencyTag>(points, np); };
-    if(o.neighbors && o.peer_window)
-      return run(NLP::combine(improved, NLP::number_of_neighbors(*o.neighbors), NLP::peer_window_size(*o.peer_window)));
-    if(o.neighbors)
-      return run(NLP::combine(improved, NLP::number_of_neighbors(*o.neighbors)));
-    if(o.peer_window)
-      return run(NLP::combine(improved, NLP::peer_window_size(*o.peer_window)));
-    return run(improved);
+    return with_optional(o.neighbors, [](unsigned int v) { return NLP::number_of_neighbors(v); }, improved,
+                         [&](const auto& with_k) {
+      return with_optional(o.peer_window, [](unsigned int v) { return NLP::peer_window_size(v); }, with_k,
+                           [&](const auto& with_window) {
+        return with_optional(o.wide_fit_size, [](unsigned int v) { return NLP::wide_fit_size(v); }, with_window, run);
+      });
+    });
   }
   const unsigned int k =
     o.neighbors ? *o.neighbors : default_number_of_neighbors(number_of_distinct_points(points, point_map));

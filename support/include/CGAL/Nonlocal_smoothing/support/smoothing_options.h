@@ -47,6 +47,7 @@ struct Smoothing_options
   // The improved variant's.
   std::optional<unsigned int> peer_window;
   std::optional<Sheet_following> sheet_following;   // empty: chosen from the data
+  std::optional<unsigned int> wide_fit_size;         // empty: the library's rule, 0 = no wide fits
   // The paper's.
   std::optional<double> threshold;
   std::optional<Iteration_scheme> scheme;
@@ -66,7 +67,7 @@ struct Smoothing_options
 // The options, by group, for a program's option table and its --help; each option's long name is
 // the key set_smoothing_option() takes. Common: --variant, -k/--neighbors, --radius, -n/--iterations.
 boost::program_options::options_description common_smoothing_options();
-// --peer-window, --sheet-fits.
+// --peer-window, --sheet-fits, --wide-fit-size.
 boost::program_options::options_description improved_variant_options();
 // --theta/--threshold, --scheme, --max-similar, --descriptor-frame.
 boost::program_options::options_description paper_variant_options();
@@ -80,7 +81,8 @@ bool set_smoothing_option(Smoothing_options& o, const std::string& name, const s
                           const std::string& value);
 
 // The checks between options: an option of the other variant (the library would throw), --sequential
-// with --threads, a peer window smaller than K. Throws Option_error.
+// with --threads, a peer window smaller than K, a wide patch not larger than K or given with a
+// radius. Throws Option_error.
 void check_smoothing_options(const Smoothing_options& o);
 
 // A command line parsed against `description` by Boost.Program_options.
