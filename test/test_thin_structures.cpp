@@ -138,8 +138,9 @@ static void test_closed_thin_shell(unsigned int k)
 
 int main()
 {
-  // The default call, and K = 12 given, where the wide fits of 48 points run as well.
-  for(unsigned int k : {0u, 12u})
+  // The default call, K = 12 given, where the wide fits of 48 points run as well, and K = 50 given
+  // (the paper's K at 10k points), where those of 100 points do.
+  for(unsigned int k : {0u, 12u, 50u})
   {
     test_thin_plate(k);
     test_closed_thin_shell(k);

@@ -1,4 +1,4 @@
-// The wide fits of the smallest patches (wide_fits.h): the rule's patch sizes and the test's
+// The wide fits of the smallest and the largest patches (wide_fits.h): the rule's patch sizes and the test's
 // tolerance by hand; the agreement test on hand-made fits (either orientation of the wide frame);
 // the tolerance's standard deviation against the spread measured on a noisy plane; and the stage
 // on a noisy plane against a brute-force decision, with its own small fits and with biased ones.
@@ -17,13 +17,20 @@ static void rule_and_tolerance_by_hand()
   const NL::Wide_fit_rule rule;
   NL_CHECK(rule.wide_size(12, 10000) == 48);
   NL_CHECK(rule.wide_size(16, 10000) == 64);
-  NL_CHECK(rule.wide_size(17, 10000) == 0);   // above `up_to`: none
+  NL_CHECK(rule.wide_size(17, 10000) == 0);   // between `up_to` and `large_from`: none
+  NL_CHECK(rule.wide_size(44, 10000) == 0);
+  NL_CHECK(rule.wide_size(45, 10000) == 90);  // from `large_from` on: 2K
+  NL_CHECK(rule.wide_size(100, 10000) == 200);
+  NL_CHECK(rule.wide_size(50, 80) == 79);
+  NL_CHECK(rule.wide_size(50, 51) == 0);
   NL_CHECK(rule.wide_size(12, 30) == 29);     // at most n - 1 points
   NL_CHECK(rule.wide_size(12, 13) == 0);      // not wider than the patch: none
   NL_CHECK(rule.wide_size(3, 1) == 0);
   // 3 x 2 x 0.5 x sqrt(1/12 - 1/48) = 3 x sqrt(1/16) = 0.75.
   NL_CHECK_NEAR(NL::wide_fit_tolerance(0.5, 12, 48, 3.), 0.75, 1e-15);
   NL_CHECK(NL::wide_fit_tolerance(0.5, 12, 12, 3.) == 0.);
+  // 3 x 2 x 0.5 x sqrt(1/50 - 1/100) = 3 x sqrt(1/100) = 0.3.
+  NL_CHECK_NEAR(NL::wide_fit_tolerance(0.5, 50, 100, 3.), 0.3, 1e-15);
 }
 
 static void agreement_along_the_normal()

@@ -81,8 +81,9 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
      to the fit is large against the noise (the other side of a wall thinner than the patch) get
      Gaussian weights near zero, starting from the point's 8 nearest neighbours, and peers are
      weighted by their height over that sheet, so that thin walls and plates stay two surfaces.
-     Where the patch is small (\f$K \leq 16\f$), each point is also fitted on its \f$4K\f$
-     nearest points, and that fit is used where it agrees with the small one (see `wide_fit_size`).
+     Where the patch is small (\f$K \leq 16\f$) or large (\f$K \geq 45\f$), each point is also fitted
+     on its \f$4K\f$ or \f$2K\f$ nearest points, and that fit is used where it agrees with the small
+     one (see `wide_fit_size`).
      With these fits, moves larger than the noise explains are shortened (Wiener's rule on the
      mean squared move of the point's 16 nearest points, beyond 1.5 noise sigmas), so that
      points whose patch misleads the fit move less.
@@ -178,7 +179,8 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
                              `0` for none; `CGAL::Nonlocal_smoothing::parameters::wide_fit_size()`}
        \cgalParamType{unsigned int}
        \cgalParamDefault{\f$4K\f$ where \f$K \leq 16\f$ (from the data: noise below about 0.4 point spacing, or
-                         given), `0` otherwise and with `neighbor_radius` or plain fits (`Statistics::wide_fit_size`
+                         given), \f$2K\f$ where \f$K \geq 45\f$ (noise above about 2/3 of the spacing), `0`
+                         between them and with `neighbor_radius` or plain fits (`Statistics::wide_fit_size`
                          reports the value used, `Iteration_statistics::wide_fits_adopted` how many points took
                          their wide fit)}
        \cgalParamExtra{`0` or larger than \f$K\f$, and the range must hold more distinct points; not with

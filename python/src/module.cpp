@@ -278,8 +278,8 @@ wide_fit_size : int, optional
     Improved variant with the sheet fits only: each point is also fitted on
     its wide_fit_size nearest points, and that fit replaces its own where
     the two agree within the noise (0: none; otherwise > K). Default: 4K
-    where K <= 16, none above and with a radius. Where they run the wide
-    fits add about 70% to the time.
+    where K <= 16, 2K where K >= 45, none between and with a radius.
+    Where they run the wide fits add about 70% to the time.
 theta : float, optional
     Paper's variant only: similarity_threshold (> 0), in the frame where the
     bounding-box diagonal is 1. Default 0.01.

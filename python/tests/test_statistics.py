@@ -20,8 +20,9 @@ def test_the_default_call_reports_the_library_defaults():
     assert stats["peer_window_size"] == 5 * stats["number_of_neighbors"]
     assert stats["similarity_threshold"] == 0
     assert stats["sheet_following_fits"] is True  # noise below the spacing
-    # Patches of at most 16 points get wide fits of 4K points (none above).
-    assert stats["wide_fit_size"] == (4 * stats["number_of_neighbors"] if stats["number_of_neighbors"] <= 16 else 0)
+    # Patches of at most 16 points get wide fits of 4K points, of at least 45 points 2K (none between).
+    k = stats["number_of_neighbors"]
+    assert stats["wide_fit_size"] == (4 * k if k <= 16 else 2 * k if k >= 45 else 0)
     assert stats["iterations_done"] == 2 and len(stats["iterations"]) == 2
     assert stats["interrupted"] is False
     assert stats["bounding_box_diagonal"] == pytest.approx(np.linalg.norm(points.max(0) - points.min(0)), rel=1e-12)

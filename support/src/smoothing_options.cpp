@@ -158,7 +158,9 @@ po::options_description improved_variant_options()
     ("wide-fit-size", po::value<std::string>()->value_name("W"),
      ("with the sheet fits, each point is also fitted on its W nearest points, and that fit is used where "
       "it agrees with the patch's own (0 = none; default " + std::to_string(internal::Wide_fit_rule().factor) +
-      "K where K <= " + std::to_string(internal::Wide_fit_rule().up_to) + ", none above or with --radius; about 70% "
+      "K where K <= " + std::to_string(internal::Wide_fit_rule().up_to) + ", " +
+      std::to_string(internal::Wide_fit_rule().large_factor) + "K where K >= " +
+      std::to_string(internal::Wide_fit_rule().large_from) + ", none between or with --radius; about 70% "
       "more time where it runs)").c_str());
   return d;
 }
