@@ -185,7 +185,8 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
                          their wide fit)}
        \cgalParamExtra{`0` or larger than \f$K\f$, and the range must hold more distinct points; not with
                        `neighbor_radius`. Where they run the wide fits add no memory and about 70% to the time
-                       of a call at \f$K = 12\f$ (200,000 points: 10 s instead of 6 s on 2 cores).}
+                       of a call (200,000 points at \f$K = 12\f$: 10 s instead of 6 s on 2 cores; 50,000
+                       points at \f$K = 46\f$-\f$50\f$: 3.0-3.8 s instead of 1.8-1.9 s).}
      \cgalParamNEnd
      \cgalParamNBegin{similarity_threshold}
        \cgalParamDescription{paper's variant only: the threshold \f$\theta\f$ on the Euclidean distance between
