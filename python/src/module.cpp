@@ -308,8 +308,9 @@ Raises
 ValueError
     Bad input or parameter, with the C++ library's message (empty input, not
     more than K distinct points, K < 3, a peer window smaller than K, a
-    wide fit size not above K or not below the distinct points, theta <= 0, zero iterations, a negative radius, NaN or infinite
-    coordinates, all points identical, a parameter of the other variant);
+    wide fit size not above K or not below the distinct points, theta <= 0,
+    zero iterations, a negative radius, NaN or infinite coordinates, all
+    points identical, a parameter of the other variant);
     also a wrong shape, string choice or an integer out of the C++ type's range.
 TypeError
     points not a float32/float64 numpy.ndarray, or an argument of the wrong type.
