@@ -28,6 +28,7 @@ namespace {
 
 constexpr unsigned long long max_neighbors = 100000;
 constexpr unsigned long long max_peer_window = 1000000;
+constexpr unsigned long long max_wide_fit_size = max_peer_window; // a wide patch is a window of points too
 constexpr unsigned long long max_iterations = 100;
 constexpr unsigned long long max_threads = 4096;
 
@@ -147,6 +148,7 @@ po::options_description common_smoothing_options()
 
 po::options_description improved_variant_options()
 {
+  const internal::Wide_fit_rule wide;
   po::options_description d("Improved variant (the default)");
   d.add_options()
     ("peer-window", po::value<std::string>()->value_name("W"),
@@ -157,11 +159,10 @@ po::options_description improved_variant_options()
      "measured noise is above 2 point spacings), always or never")
     ("wide-fit-size", po::value<std::string>()->value_name("W"),
      ("with the sheet fits, each point is also fitted on its W nearest points, and that fit is used where "
-      "it agrees with the patch's own (0 = none; default " + std::to_string(internal::Wide_fit_rule().factor) +
-      "K where K <= " + std::to_string(internal::Wide_fit_rule().up_to) + ", " +
-      std::to_string(internal::Wide_fit_rule().large_factor) + "K where K >= " +
-      std::to_string(internal::Wide_fit_rule().large_from) + ", none between or with --radius; about 70% "
-      "more time where it runs)").c_str());
+      "it agrees with the patch's own (0 = none; default " + std::to_string(wide.factor) + "K where K <= " +
+      std::to_string(wide.up_to) + ", " + std::to_string(wide.large_factor) + "K where K >= " +
+      std::to_string(wide.large_from) + ", none between or with --radius; about 70% more time where it runs)")
+       .c_str());
   return d;
 }
 
@@ -212,7 +213,7 @@ bool set_smoothing_option(Smoothing_options& o, const std::string& name, const s
   else if(name == "peer-window")
     o.peer_window = static_cast<unsigned int>(parse_unsigned(written, value, 3, max_peer_window));
   else if(name == "wide-fit-size")
-    o.wide_fit_size = static_cast<unsigned int>(parse_unsigned(written, value, 0, max_peer_window));
+    o.wide_fit_size = static_cast<unsigned int>(parse_unsigned(written, value, 0, max_wide_fit_size));
   else if(name == "sheet-fits")
   {
     const std::string v = parse_choice(written, value, {"auto", "always", "never"});

@@ -17,7 +17,6 @@
 
 #include <Eigen/Core>
 
-#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstddef>
