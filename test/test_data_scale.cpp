@@ -1,8 +1,8 @@
 // The data-driven scale of the improved variant (data_scale.h): on a noisy planar grid of known
 // spacing and noise the pilot measures both up to noise half the spacing, and an increasing ratio
-// beyond; the
-// ratio does not change under translation, scaling and rotation of the cloud; the rule for K is
-// monotone in the ratio and clamped.
+// beyond; the ratio does not change under translation, scaling and rotation of the cloud; the
+// noise balls measure it up to 3 spacings, and tell a cloud made mostly of a thin part from a single
+// sheet; the rule for K is monotone in the ratio and clamped.
 #include <CGAL/Nonlocal_smoothing/internal/data_scale.h>
 
 #include "test_support.h"
@@ -90,6 +90,35 @@ int main()
       NL_CHECK(pay == (ratio < NL::Sheet_rule().high_noise_ratio));
   }
   NL_CHECK(NL::sheet_fits_pay(noisy_grid(4, 1., 0.1, 1))); // too few points to measure: the default
+
+  // A cloud made mostly of a part thinner than a noise ball: a second sheet 3 sigma above the first
+  // over 70% of its area, noise 3 spacings, noise balls of at most 200 points (the cap of a 50k
+  // cloud). The balls over the overlap take in both sheets and those beyond it one, so the median
+  // ball holds more than the noise read on the lower decile (1.088 here) and the sheet fits are kept
+  // although the noise is above the rule's 2 spacings; the single sheet reads a median excess of
+  // about 1 (1.022) and gets plain fits.
+  {
+    const double h = 0.01, sigma = 3. * h;
+    const std::vector<Eigen::Vector3d> single = noisy_grid(100, h, sigma, 31);
+    std::vector<Eigen::Vector3d> plate = single, upper = noisy_grid(100, h, sigma, 32);
+    for(const Eigen::Vector3d& x : upper)
+      if(x.y() < 0.7)
+        plate.push_back(x + Eigen::Vector3d(0., 0., 3. * sigma));
+    const NL::Neighbor_index single_index(single), plate_index(plate);
+    NL::Noise_ball capped;
+    capped.k_cap = 200;
+    const NL::Noise_ball_scale one = NL::estimate_data_scale_on_noise_balls(single, single_index, capped);
+    const NL::Noise_ball_scale two = NL::estimate_data_scale_on_noise_balls(plate, plate_index, capped);
+    std::cout << "one sheet: ratio " << one.noise_to_spacing() << ", median excess " << one.median_excess
+              << "; a thin plate over 70% of it: ratio " << two.noise_to_spacing() << ", median excess "
+              << two.median_excess << std::endl;
+    const NL::Sheet_rule rule;
+    NL_CHECK(one.noise_to_spacing() > rule.high_noise_ratio && two.noise_to_spacing() > rule.high_noise_ratio);
+    NL_CHECK(one.median_excess > 0.95 && one.median_excess < 1.04);
+    NL_CHECK(two.median_excess > rule.thin_parts_excess);
+    NL_CHECK(!NL::sheet_fits_pay(single, single_index, 100));
+    NL_CHECK(NL::sheet_fits_pay(plate, plate_index, 100));
+  }
 
   // The choice as given, or measured; the default K read for the whole cloud's size when the points
   // are one tile of it: a 10,000-point tile of a 1M-point cloud with plain fits gets the 1M table's

@@ -169,7 +169,8 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
                              `CGAL::Nonlocal_smoothing::parameters::sheet_following()`}
        \cgalParamType{`CGAL::Nonlocal_smoothing::Sheet_following`}
        \cgalParamDefault{`Sheet_following::FROM_DATA`: they do, unless the noise measured on the cloud is above
-                         2 point spacings (`Statistics::sheet_following_fits` reports the choice)}
+                         2 point spacings on a shape mostly smooth at the scale of the noise
+                         (`Statistics::sheet_following_fits` reports the choice)}
      \cgalParamNEnd
      \cgalParamNBegin{wide_fit_size}
        \cgalParamDescription{improved variant with sheet-following fits only: the size of a second, wider patch

@@ -273,7 +273,8 @@ peer_window : int, optional
 sheet_fits : {"auto", "always", "never"}, optional
     Improved variant only: sheet_following, whether the fits follow each
     point's own sheet (keeping thin walls apart). Default "auto": they do
-    unless the measured noise is above 2 point spacings.
+    unless the measured noise is above 2 point spacings on a shape mostly
+    smooth at the scale of the noise.
 wide_fit_size : int, optional
     Improved variant with the sheet fits only: each point is also fitted on
     its wide_fit_size nearest points, and that fit replaces its own where

@@ -156,7 +156,7 @@ po::options_description improved_variant_options()
       std::to_string(default_peer_window_size(1)) + "K)").c_str())
     ("sheet-fits", po::value<std::string>()->value_name("S"),
      "fits follow each point's own sheet, keeping thin walls apart: auto (the default: unless the "
-     "measured noise is above 2 point spacings), always or never")
+     "measured noise is above 2 point spacings on a shape mostly smooth at that scale), always or never")
     ("wide-fit-size", po::value<std::string>()->value_name("W"),
      ("with the sheet fits, each point is also fitted on its W nearest points, and that fit is used where "
       "it agrees with the patch's own (0 = none; default " + std::to_string(wide.factor) + "K where K <= " +

@@ -57,7 +57,8 @@ enum class Sheet_following
   /// The default: chosen from the data. The fits follow the sheets unless the noise measured on
   /// the cloud is well above the point spacing (`doc/design_notes.md`, "Noise above the spacing"):
   /// there the two sides of a wall cannot be told apart, and weights of the residuals only add
-  /// variance.
+  /// variance. A cloud made mostly of parts thinner or sharper than a few noise sigmas keeps them
+  /// even there: its plain fits over the default patch would mix the parts.
   FROM_DATA,
   /// Always follow the point's own sheet.
   ALWAYS,

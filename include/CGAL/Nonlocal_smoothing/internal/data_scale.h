@@ -89,6 +89,15 @@ Data_scale estimate_data_scale(const std::vector<Eigen::Vector3d>& positions)
 // (a fin, a wall) take in the shape as well as the noise, and on shapes made mostly of such parts
 // the median reads twice the noise; the lower decile reads the balls that hold one sheet
 // (doc/design_notes.md, "Noise above the spacing").
+// The reading also says how much more than noise the median ball holds: the median of the balls'
+// plain-fit residuals over the noise read on their lower decile (`median_excess`, about 1 on a
+// smooth single sheet). Where most balls take in a part thinner than themselves (pulley's walls and
+// rims) it is well above 1 (`Sheet_rule`).
+struct Noise_ball_scale : Data_scale
+{
+  double median_excess = 0.;
+};
+
 struct Noise_ball
 {
   double ball_in_sigmas = 4.;
@@ -97,12 +106,12 @@ struct Noise_ball
   unsigned int rounds = 6;
 };
 
-inline Data_scale estimate_data_scale_on_noise_balls(const std::vector<Eigen::Vector3d>& positions,
-                                                     const Neighbor_index& index, const Noise_ball& ball)
+inline Noise_ball_scale estimate_data_scale_on_noise_balls(const std::vector<Eigen::Vector3d>& positions,
+                                                           const Neighbor_index& index, const Noise_ball& ball)
 {
   constexpr double pi = 3.14159265358979323846;
   const std::size_t n = positions.size();
-  Data_scale scale;
+  Noise_ball_scale scale;
   const unsigned int k_min = 24;
   if(n <= k_min)
     return scale;
@@ -132,6 +141,10 @@ inline Data_scale estimate_data_scale_on_noise_balls(const std::vector<Eigen::Ve
     // The quantile of the dof-corrected RMS of Gaussian noise, sigma sqrt(chi^2_d / d), d = k - 6,
     // is about sigma (1 + z_q / sqrt(2 d)).
     const double m = residuals[q] / (std::max)(0.5, 1. + decile_z / std::sqrt(2. * (double(k) - 6.)));
+    // The median lies above the decile, which nth_element() has put in place.
+    const std::size_t half = (std::max)(q, samples / 2);
+    std::nth_element(residuals.begin() + std::ptrdiff_t(q), residuals.begin() + std::ptrdiff_t(half), residuals.end());
+    scale.median_excess = m > 0. ? residuals[half] / m : 0.;
     const double R = median_of(radii);
     // The smaller root of 3 s^4 - (R^2 + m^2) s^2 + m^2 R^2 = 0 (s = sigma): the one below R / sqrt(3).
     const double a = R * R + m * m;
@@ -168,17 +181,29 @@ struct Scale_rule
 };
 
 // Whether the improved variant's fits follow each point's own sheet on `positions` (distinct,
-// normalised): unless the noise measured on noise balls is above `high_noise_ratio` spacings. There
+// normalised): unless the noise measured on noise balls is above `high_noise_ratio` spacings and the
+// median ball holds little more than that noise (`median_excess` at most `thin_parts_excess`). There
 // the two sides of any wall a fit could separate are mixed by the noise itself; the sheet weights
 // then only add variance, and with the 8-point pilot's saturated reading they are about one true
 // sigma wide and follow the noise (CGAL-mesh clouds at 50k points and 1% to 1.5% noise: up to
 // three times the error of plain fits). 2: the CGAL-mesh clouds read 2.2 to 3.8 at 1% and 1.5%
 // noise and 1.1 to 1.4 at 0.5%; of the PU-Net training shapes, 3 of 34 read more at 10k points and
 // 3% noise, none at 1% and 2% or at 50k and 1% (doc/design_notes.md, "Noise above the spacing").
+// The second condition keeps the sheet fits on clouds made mostly of parts thinner than a noise ball
+// or sharper than it, where the plain fits over the table's K mix walls and rims that the sheet
+// fits' smaller patches keep apart. Of the PU-Net training shapes at 50k points it gives them to
+// pulley at 2% noise (median excess 1.087; CD / P2M x1e4 5.37 / 4.16 with plain fits, above its
+// noisy input's 5.08 / 3.61, and 3.63 / 2.34 with the sheet fits), cad at 2% (1.108) and, at 3%,
+// focal-octa (1.069: 7.34 / 4.43 -> 4.13 / 2.37), pulley (1.068: 5.98 / 4.62 -> 4.50 / 3.06),
+// rolling_stage (1.071, even), joint (1.072: 2.60 / 1.59 -> 3.39 / 2.30) and cup (1.113:
+// 3.35 / 1.99 -> 4.01 / 2.54). The highest reading left below the limit is fish's at 2% (1.060),
+// which wants plain fits (1.12 / 0.56 against 1.54 / 0.87); smooth shapes read 1.00-1.04, the
+// CGAL-mesh clouds 1.02-1.04 at 1% and 1.5% noise (doc/design_notes.md, "Noise above the spacing").
 // The balls are capped at twice the paper's K for the cloud size.
 struct Sheet_rule
 {
   double high_noise_ratio = 2.;
+  double thin_parts_excess = 1.065;
 };
 
 inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
@@ -186,7 +211,9 @@ inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions, const 
 {
   Noise_ball ball;
   ball.k_cap = 2 * table_k;
-  return !(estimate_data_scale_on_noise_balls(positions, index, ball).noise_to_spacing() > Sheet_rule().high_noise_ratio);
+  const Noise_ball_scale reading = estimate_data_scale_on_noise_balls(positions, index, ball);
+  const Sheet_rule rule;
+  return !(reading.noise_to_spacing() > rule.high_noise_ratio) || reading.median_excess > rule.thin_parts_excess;
 }
 
 inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions)
