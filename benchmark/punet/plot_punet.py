@@ -2,12 +2,15 @@
 """Mean CD and P2M (x1e4) per resolution / noise level and method, from the means.csv that
 nonlocal_punet_benchmark writes (the peers at their oracle-chosen grid point).
 
-Usage: plot_punet.py RESULTS_DIR [OUTPUT.png]   (default RESULTS_DIR/punet_means.png)
+Usage: plot_punet.py RESULTS_DIR [RESULTS_DIR ...] [-o OUTPUT.png]
+(default output: the first RESULTS_DIR's punet_means.png). With several directories, a later
+one's row replaces an earlier one's for the same resolution, noise level and method, so that runs
+of the peers and later runs of the default call plot together.
 Needs Debian's python3-matplotlib.
 """
+import argparse
 import csv
 import os
-import sys
 
 import matplotlib
 
@@ -15,15 +18,26 @@ matplotlib.use("Agg")  # no display on CI machines
 import matplotlib.pyplot as plt
 
 
+def read_means(directories):
+    """The rows of the directories' means.csv, later directories replacing earlier rows."""
+    rows = {}
+    for directory in directories:
+        with open(os.path.join(directory, "means.csv"), newline="") as f:
+            for r in csv.DictReader(f):
+                key = (int(r["n"]), float(r["noise"]), r["method"])
+                rows[key] = r  # a replaced row keeps its place in the order
+    return list(rows.values())
+
+
 def main():
-    if len(sys.argv) not in (2, 3):
-        sys.exit(__doc__)
-    results = sys.argv[1]
-    output = sys.argv[2] if len(sys.argv) == 3 else os.path.join(results, "punet_means.png")
-    with open(os.path.join(results, "means.csv"), newline="") as f:
-        rows = list(csv.DictReader(f))
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("results", nargs="+", metavar="RESULTS_DIR")
+    parser.add_argument("-o", "--output", help="the PNG to write")
+    args = parser.parse_args()
+    output = args.output or os.path.join(args.results[0], "punet_means.png")
+    rows = read_means(args.results)
     if not rows:
-        sys.exit("no row in means.csv")
+        raise SystemExit("no row in means.csv")
 
     cells = sorted({(int(r["n"]), float(r["noise"])) for r in rows})
     methods = []
