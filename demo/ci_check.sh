@@ -46,7 +46,7 @@ packages=(
   libcgal-dev libcgal-qt5-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev
   qtbase5-dev qtscript5-dev libqt5svg5-dev libqt5opengl5-dev
   libgl1-mesa-dev libglu1-mesa-dev libgl1-mesa-dri
-  xvfb xauth x11-utils xdotool imagemagick
+  xvfb xauth x11-utils xdotool imagemagick fonts-dejavu-core
 )
 if [[ "${NONLOCAL_DEMO_SKIP_APT:-0}" != 1 ]]; then
   step "apt-get install ${packages[*]}"
@@ -213,7 +213,8 @@ python3 "$repo/demo/scripts/compare_point_sets.py" --unchanged big.xyz cancelled
 
 # Before/after close-up of the viewer (same camera: both runs start from the same view).
 if [[ -f before.png ]]; then
-  convert -respect-parentheses \
+  # ImageMagick's default font (Helvetica, from gsfonts) is not installed: name one that is.
+  convert -respect-parentheses -font DejaVu-Sans \
           \( before.png -crop 380x380+627+140 +repage -gravity north -splice 0x30 \
                -pointsize 20 -annotate +0+4 "noisy input (6000 points)" \) \
           \( result.png -crop 380x380+627+140 +repage -gravity north -splice 0x30 \
