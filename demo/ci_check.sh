@@ -160,7 +160,10 @@ demo_pid=
 # The dialog's exec() runs inside the 'qtscript:' argument: the next argument (saving) is
 # only evaluated once the dialog is closed and the smoothing done.
 step "interactive run: the action's dialog, accepted with Return"
-start_demo interactive.log --no-autostart tube.xyz "qtscript:$ortho" 'qtscript:actionNonlocalSmoothing.trigger()' \
+# The Infos dock is hidden: it shows the input file's absolute path, which belongs to this machine
+# and not on a screenshot.
+start_demo interactive.log --no-autostart tube.xyz "qtscript:$ortho" 'qtscript:main_window.infoDockWidget.hide()' \
+  'qtscript:actionNonlocalSmoothing.trigger()' \
   'qtscript:nonlocal_smoothing_plugin.save_selected_item_as_xyz("'$work'/interactive.xyz")' \
   || { tail -30 interactive.log; fail "the demo did not start"; }
 dialog=$(wait_window "Non-local Position Smoothing" 120) \
