@@ -22,7 +22,8 @@ const std::vector<std::pair<std::string, std::string> >& option_of_key()
   static const std::vector<std::pair<std::string, std::string> > keys = {
     {"variant", "variant"}, {"K", "neighbors"}, {"iters", "iterations"}, {"radius", "radius"},
     {"window", "peer-window"}, {"theta", "theta"}, {"scheme", "scheme"}, {"cap", "max-similar"},
-    {"descriptor_frame", "descriptor-frame"}, {"sheet_fits", "sheet-fits"}, {"wide", "wide-fit-size"}};
+    {"descriptor_frame", "descriptor-frame"}, {"sheet_fits", "sheet-fits"}, {"wide", "wide-fit-size"},
+    {"move_fraction", "move-fraction"}};
   return keys;
 }
 
@@ -75,9 +76,13 @@ Run_output run_nonlocal(const Method& m, std::vector<Point_3>& points)
   if(paper)
     p << " theta=" << stats.similarity_threshold;
   else
+  {
     p << " window=" << stats.peer_window_size << " sheet_fits=" << (stats.sheet_following_fits ? "yes" : "no");
     if(stats.wide_fit_size != 0)
       p << " wide=" << stats.wide_fit_size;
+    if(stats.move_fraction != 1.)
+      p << " move_fraction=" << stats.move_fraction;
+  }
   p << " iters=" << stats.iterations_done;
   if(paper)
     p << " scheme=" << (o.scheme == NL::Iteration_scheme::REUSE_FIRST_SEARCH ? 2 : 1)

@@ -2,7 +2,8 @@
 // spacing and noise the pilot measures both up to noise half the spacing, and an increasing ratio
 // beyond; the ratio does not change under translation, scaling and rotation of the cloud; the
 // noise balls measure it up to 3 spacings, and tell a cloud made mostly of a thin part from a single
-// sheet; the rule for K is monotone in the ratio and clamped.
+// sheet, at high noise (the sheet fits kept) and at low noise (the moves shortened); the rule for K
+// is monotone in the ratio and clamped; the fraction of the moves follows its formula.
 #include <CGAL/Nonlocal_smoothing/internal/data_scale.h>
 
 #include "test_support.h"
@@ -16,6 +17,26 @@
 namespace NL = CGAL::Nonlocal_smoothing::internal;
 
 // A jittered grid of spacing h in the plane z = 0, Gaussian noise sigma along z.
+static std::vector<Eigen::Vector3d> noisy_grid(int side, double h, double sigma, unsigned seed);
+
+// A noisy sheet of 100 x 100 points of spacing 0.01, and the same with a second noisy sheet 3 sigma
+// above it over 70% of its area (a plate thinner than a noise ball there).
+struct Sheet_and_plate
+{
+  std::vector<Eigen::Vector3d> single, plate;
+};
+
+static Sheet_and_plate sheet_and_plate(double sigma, unsigned seed)
+{
+  Sheet_and_plate c;
+  c.single = noisy_grid(100, 0.01, sigma, seed);
+  c.plate = c.single;
+  for(const Eigen::Vector3d& x : noisy_grid(100, 0.01, sigma, seed + 1))
+    if(x.y() < 0.7)
+      c.plate.push_back(x + Eigen::Vector3d(0., 0., 3. * sigma));
+  return c;
+}
+
 static std::vector<Eigen::Vector3d> noisy_grid(int side, double h, double sigma, unsigned seed)
 {
   std::mt19937 rng(seed);
@@ -98,12 +119,9 @@ int main()
   // although the noise is above the rule's 2 spacings; the single sheet reads a median excess of
   // about 1 (1.022) and gets plain fits.
   {
-    const double h = 0.01, sigma = 3. * h;
-    const std::vector<Eigen::Vector3d> single = noisy_grid(100, h, sigma, 31);
-    std::vector<Eigen::Vector3d> plate = single, upper = noisy_grid(100, h, sigma, 32);
-    for(const Eigen::Vector3d& x : upper)
-      if(x.y() < 0.7)
-        plate.push_back(x + Eigen::Vector3d(0., 0., 3. * sigma));
+    const Sheet_and_plate c = sheet_and_plate(0.03, 31);
+    const std::vector<Eigen::Vector3d>& single = c.single;
+    const std::vector<Eigen::Vector3d>& plate = c.plate;
     const NL::Neighbor_index single_index(single), plate_index(plate);
     NL::Noise_ball capped;
     capped.k_cap = 200;
@@ -118,6 +136,55 @@ int main()
     NL_CHECK(two.median_excess > rule.thin_parts_excess);
     NL_CHECK(!NL::sheet_fits_pay(single, single_index, 100));
     NL_CHECK(NL::sheet_fits_pay(plate, plate_index, 100));
+    // Above the spacing the moves keep their length, whatever the excess.
+    NL_CHECK(NL::Move_fraction_rule().fraction(two) == 1.);
+  }
+
+  // The same at low noise, 0.3 spacing, the second sheet 3 sigma (0.9 spacing) above the first: the
+  // noise balls are their smallest, 24 points, about 9 sigma wide, and those over the overlap hold
+  // both sheets, so the median ball holds far more than the noise and every move is shortened; the
+  // single sheet keeps its moves.
+  {
+    const Sheet_and_plate c = sheet_and_plate(0.003, 41);
+    const NL::Neighbor_index single_index(c.single), plate_index(c.plate);
+    const NL::Noise_ball_scale one = NL::read_noise_balls(c.single, single_index, 50);
+    const NL::Noise_ball_scale two = NL::read_noise_balls(c.plate, plate_index, 50);
+    const NL::Move_fraction_rule rule;
+    std::cout << "low noise, one sheet: ratio " << one.noise_to_spacing() << ", median excess " << one.median_excess
+              << ", move fraction " << rule.fraction(one) << "; a thin plate over 70% of it: ratio "
+              << two.noise_to_spacing() << ", median excess " << two.median_excess << ", move fraction "
+              << rule.fraction(two) << std::endl;
+    NL_CHECK(one.median_excess > 0.95 && one.median_excess < 1.04);
+    NL_CHECK(rule.ball_excess(one) < rule.excess_limit && rule.fraction(one) == 1.);
+    NL_CHECK(two.noise_to_spacing() < rule.low_noise_ratio);
+    NL_CHECK(rule.ball_excess(two) > rule.excess_limit && rule.fraction(two) < 1.);
+    // The balls are their smallest, 24 points, wider than 4 sigma.
+    NL_CHECK(two.ball_radius > rule.ball_in_sigmas * two.sigma);
+  }
+
+  // The fraction's formula. The excess x = (e^2 - 1) (4 sigma / R)^2: a ball of radius 4 sigma whose
+  // residual is e = sqrt(1.6) times the noise holds x = 0.6; twice as wide, 0.15. The fraction is 1 up
+  // to the limit and from the noise limit on, then (limit / x)^power, so 1/2 at x = limit 2^(1/power).
+  {
+    const NL::Move_fraction_rule rule;
+    NL::Noise_ball_scale r;
+    r.sigma = 0.5;
+    r.spacing = 1.;
+    r.ball_radius = 2.;
+    r.median_excess = std::sqrt(1.6);
+    NL_CHECK_CLOSE(rule.ball_excess(r), 0.6, 1e-12);
+    r.ball_radius = 4.;
+    NL_CHECK_CLOSE(rule.ball_excess(r), 0.15, 1e-12);
+    r.ball_radius = 2.;
+    r.median_excess = 1.;
+    NL_CHECK(rule.ball_excess(r) == 0. && rule.fraction(r) == 1.);
+    r.median_excess = std::sqrt(1. + 0.999 * rule.excess_limit);
+    NL_CHECK(rule.fraction(r) == 1.);
+    r.median_excess = std::sqrt(1. + rule.excess_limit * std::pow(2., 1. / rule.power));
+    NL_CHECK_CLOSE(rule.fraction(r), 0.5, 1e-12);
+    r.sigma = rule.low_noise_ratio * r.spacing; // the same excess at 0.8 spacing of noise
+    NL_CHECK(rule.fraction(r) == 1.);
+    NL_CHECK(rule.fraction(NL::Noise_ball_scale()) == 1.); // nothing read: full moves
   }
 
   // The choice as given, or measured; the default K read for the whole cloud's size when the points
@@ -128,11 +195,13 @@ int main()
     using CGAL::Nonlocal_smoothing::Variant;
     const std::vector<Eigen::Vector3d> low = noisy_grid(100, 0.01, 0.005, 21), high = noisy_grid(100, 0.01, 0.03, 22);
     const NL::Neighbor_index low_index(low), high_index(high);
-    NL_CHECK(NL::sheet_fits_chosen(Sheet_following::ALWAYS, high, high_index, 50));
-    NL_CHECK(!NL::sheet_fits_chosen(Sheet_following::NEVER, low, low_index, 50));
-    NL_CHECK(NL::sheet_fits_chosen(Sheet_following::FROM_DATA, low, low_index, 50) == NL::sheet_fits_pay(low, low_index, 50));
-    NL_CHECK(NL::sheet_fits_chosen(Sheet_following::FROM_DATA, low, low_index, 50));
-    NL_CHECK(!NL::sheet_fits_chosen(Sheet_following::FROM_DATA, high, high_index, 50));
+    const NL::Noise_ball_scale low_reading = NL::read_noise_balls(low, low_index, 50),
+                               high_reading = NL::read_noise_balls(high, high_index, 50);
+    NL_CHECK(NL::sheet_fits_chosen(Sheet_following::ALWAYS, high_reading));
+    NL_CHECK(!NL::sheet_fits_chosen(Sheet_following::NEVER, low_reading));
+    NL_CHECK(NL::sheet_fits_chosen(Sheet_following::FROM_DATA, low_reading) == NL::sheet_fits_pay(low, low_index, 50));
+    NL_CHECK(NL::sheet_fits_chosen(Sheet_following::FROM_DATA, low_reading));
+    NL_CHECK(!NL::sheet_fits_chosen(Sheet_following::FROM_DATA, high_reading));
     NL_CHECK(NL::default_patch_size<CGAL::Sequential_tag>(Variant::IMPROVED, false, low, &low_index) == 50);
     NL_CHECK(NL::default_patch_size<CGAL::Sequential_tag>(Variant::IMPROVED, false, low, &low_index, 1000000) == 120);
     NL_CHECK(NL::default_patch_size<CGAL::Sequential_tag>(Variant::PAPER, true, low, &low_index, 50000) == 100);

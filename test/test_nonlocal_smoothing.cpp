@@ -11,6 +11,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -425,6 +427,24 @@ static void variants_and_their_parameters()
   NL_CHECK(st.peer_window_size == 5 * k && st.similarity_threshold == 0.);
   NL_CHECK(st.sheet_following_fits); // noise below the spacing
   NL_CHECK(st.wide_fit_size == NL::internal::Wide_fit_rule().wide_size(k, pts.size()));
+  // A smooth sphere: the median noise ball holds about the noise, and the moves keep their length.
+  std::cout << "  median noise excess " << st.median_noise_excess << ", move fraction " << st.move_fraction << std::endl;
+  NL_CHECK(st.median_noise_excess > 0.9 && st.median_noise_excess < 1.05);
+  NL_CHECK(st.move_fraction == 1.);
+
+  // A given move fraction moves each point by that fraction of its full move (to rounding), and an
+  // empty one is the choice from the data.
+  {
+    std::vector<Point> half = pts, empty = pts;
+    const NL::Statistics sh = CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(half, NLP::move_fraction(0.5));
+    CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(empty, NLP::move_fraction(std::optional<double>()));
+    NL_CHECK(sh.move_fraction == 0.5 && max_distance(empty, a) == 0.);
+    double worst = 0.;
+    for(std::size_t i = 0; i < pts.size(); ++i)
+      worst = (std::max)(worst, std::sqrt(CGAL::squared_distance(half[i], CGAL::midpoint(pts[i], a[i]))));
+    NL_CHECK(worst < 1e-12);
+    NL_CHECK_CLOSE(sh.mean_displacement, 0.5 * st.mean_displacement, 1e-9);
+  }
 
   // The same neighbourhood given explicitly gives the same result.
   std::vector<Point> b = pts;
@@ -493,6 +513,11 @@ static void variants_and_their_parameters()
   rejected(NLP::combine(NLP::number_of_neighbors(30u), NLP::peer_window_size(29u)), "peer_window_size");
   rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::wide_fit_size(48u)), "wide_fit_size");
   rejected(NLP::combine(NLP::number_of_neighbors(12u), NLP::wide_fit_size(12u)), "wide_fit_size");
+  rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::move_fraction(0.5)), "move_fraction");
+  rejected(NLP::move_fraction(0.), "move_fraction");
+  rejected(NLP::move_fraction(1.5), "move_fraction");
+  rejected(NLP::move_fraction(-0.5), "move_fraction");
+  rejected(NLP::move_fraction(std::nan("")), "move_fraction");
   rejected(NLP::variant(NL::Variant(7)), "variant");
   rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::similarity_threshold(0.)), "similarity_threshold");
   rejected(NLP::combine(NLP::variant(NL::Variant::PAPER), NLP::similarity_threshold(-1.)), "similarity_threshold");

@@ -55,7 +55,7 @@ inline const std::map<std::string, std::set<std::string> >& family_keys()
     {"noisy", {}},
     // Both variants' keys, then the improved one's, then the paper's (nonlocal_runner.cpp rejects a
     // key of the other variant, as the library does).
-    {"nonlocal", {"variant", "K", "iters", "radius", "max_n", "window", "sheet_fits", "theta", "scheme", "cap",
+    {"nonlocal", {"variant", "K", "move_fraction", "iters", "radius", "max_n", "window", "sheet_fits", "theta", "scheme", "cap",
                   "cap_from_n", "descriptor_frame"}},
     {"jet", {"K", "degree_fitting", "degree_monge", "iters", "tag", "max_n"}},
     {"bilateral", {"K", "normals", "normal_K", "sharpness", "iters", "tag", "max_n"}},

@@ -27,6 +27,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -38,12 +39,14 @@ namespace CGAL {
 namespace Nonlocal_smoothing {
 namespace internal {
 
-// Moves every input point to the smoothed position of its distinct position, back in the input's
-// frame; returns the mean distance moved (measured in the normalised frame, so that it does not
-// overflow for huge coordinates).
+// Moves every input point by `fraction` of the way to the smoothed position of its distinct
+// position, back in the input's frame; returns the mean distance moved (measured in the normalised
+// frame, so that it does not overflow for huge coordinates). The input points are the only copy of
+// the input the run keeps, so the fraction is applied here.
 template <typename PointRange, typename PointMap>
 double write_positions(PointRange& points, PointMap point_map, const Normalized_frame& frame,
-                       const Distinct_positions& distinct, const std::vector<Eigen::Vector3d>& smoothed)
+                       const Distinct_positions& distinct, const std::vector<Eigen::Vector3d>& smoothed,
+                       double fraction = 1.)
 {
   typedef typename boost::property_traits<PointMap>::value_type Point;
   double sum_move = 0.;
@@ -52,8 +55,11 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
   {
     const auto& before = get(point_map, *it);
     const Eigen::Vector3d q(CGAL::to_double(before.x()), CGAL::to_double(before.y()), CGAL::to_double(before.z()));
-    sum_move += (smoothed[distinct[i]] - frame.to_normalized(q)).norm();
-    const Eigen::Vector3d p = frame.to_input(smoothed[distinct[i]]);
+    const Eigen::Vector3d input = frame.to_normalized(q);
+    const Eigen::Vector3d moved = fraction == 1. ? smoothed[distinct[i]]
+                                                 : Eigen::Vector3d(input + fraction * (smoothed[distinct[i]] - input));
+    sum_move += (moved - input).norm();
+    const Eigen::Vector3d p = frame.to_input(moved);
     put(point_map, *it, Point(p.x(), p.y(), p.z()));
   }
   return i > 0 ? frame.to_input_length(sum_move / double(i)) : 0.;
@@ -86,7 +92,9 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
      one (see `wide_fit_size`).
      With these fits, moves larger than the noise explains are shortened (Wiener's rule on the
      mean squared move of the point's 16 nearest points, beyond 1.5 noise sigmas), so that
-     points whose patch misleads the fit move less.
+     points whose patch misleads the fit move less. On a cloud made mostly of parts thinner than the
+     patches, where the noise read on the fits is too high for that rule, every move is shortened
+     (see `move_fraction`).
      By default the patch size follows the data: a pilot fit on the 8 nearest points measures the
      noise \f$\sigma\f$ along the normal and the point spacing \f$s\f$, and
      \f$K = 100\,(\sigma/s)^2\f$, i.e. a patch radius of about \f$5.6\sigma\f$, clamped to
@@ -188,6 +196,18 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
                        `neighbor_radius`. Where they run the wide fits add no memory and about 70% to the time
                        of a call (200,000 points at \f$K = 12\f$: 10 s instead of 6 s on 2 cores; 50,000
                        points at \f$K = 46\f$-\f$50\f$: 3.0-3.8 s instead of 1.8-1.9 s).}
+     \cgalParamNEnd
+     \cgalParamNBegin{move_fraction}
+       \cgalParamDescription{improved variant only: the fraction of its smoothed displacement by which every point is
+                             moved; `CGAL::Nonlocal_smoothing::parameters::move_fraction()`}
+       \cgalParamType{`double` in \f$(0, 1]\f$, or `std::optional<double>` (empty: from the data)}
+       \cgalParamDefault{from the data: `1`, except on a cloud whose noise \f$\sigma\f$ is below 0.8 point spacing
+                         and whose median noise ball (a ball of at least 4 noise sigmas and 24 points, of radius
+                         \f$R\f$) holds much more than the noise, as where most balls take in the other side of a
+                         wall, a fin or a rim: with \f$e\f$ its plain-fit residual over the noise
+                         (`Statistics::median_noise_excess`) and \f$x = (e^2 - 1)(4\sigma/R)^2\f$, the fraction is
+                         \f$(0.15 / x)^{1.5}\f$ where \f$x > 0.15\f$ (`Statistics::move_fraction` reports the value used)}
+       \cgalParamExtra{`1` moves every point to its smoothed position.}
      \cgalParamNEnd
      \cgalParamNBegin{similarity_threshold}
        \cgalParamDescription{paper's variant only: the threshold \f$\theta\f$ on the Euclidean distance between
@@ -293,13 +313,20 @@ nonlocal_position_smooth_point_set(PointRange& points,
   const bool k_given = !parameters::is_default_parameter<NamedParameters, NLnp::number_of_neighbors_t>::value;
   const Nonlocal_smoothing::Sheet_following sheet_following =
     choose_parameter(get_parameter(np, NLnp::sheet_following), Nonlocal_smoothing::Sheet_following::FROM_DATA);
+  const std::optional<double> given_fraction =
+    choose_parameter(get_parameter(np, NLnp::move_fraction), std::optional<double>());
+  NL::check_move_fraction(given_fraction);
   // One KD-tree of the input serves those measures and the improved variant's first iteration.
   std::unique_ptr<const NL::Neighbor_index> index;
+  // The improved variant shortens every move on clouds made mostly of parts thinner than its patches.
+  NL::Choices_from_data choices;
   if(variant == Variant::IMPROVED)
+  {
     index.reset(new NL::Neighbor_index(positions));
-  const bool sheet_fits = variant == Variant::IMPROVED &&
-                          NL::sheet_fits_chosen(sheet_following, positions, *index,
-                                                Nonlocal_smoothing::default_number_of_neighbors(n));
+    choices = NL::choose_from_data(sheet_following, given_fraction, positions, *index,
+                                   Nonlocal_smoothing::default_number_of_neighbors(n));
+  }
+  const bool sheet_fits = variant == Variant::IMPROVED && choices.sheet_fits;
   const unsigned int k = k_given ? choose_parameter(get_parameter(np, NLnp::number_of_neighbors), 0u)
                                  : NL::default_patch_size<ConcurrencyTag>(variant, sheet_fits, positions, index.get());
   const unsigned int minimum_k = k_given ? k : Nonlocal_smoothing::default_number_of_neighbors(n);
@@ -365,6 +392,8 @@ nonlocal_position_smooth_point_set(PointRange& points,
       improved.move_damping.threshold = 0.;
     }
     stats.sheet_following_fits = sheet_fits;
+    stats.move_fraction = choices.move_fraction;
+    stats.median_noise_excess = choices.median_excess;
     improved.wide_k = sheet_fits ? wide_k : 0u;
     stats.wide_fit_size = improved.wide_k;
     improved.radius = frame.to_normalized_length(radius);
@@ -381,7 +410,7 @@ nonlocal_position_smooth_point_set(PointRange& points,
     stats.iterations.clear();
     return stats;
   }
-  stats.mean_displacement = NL::write_positions(points, point_map, frame, distinct, positions);
+  stats.mean_displacement = NL::write_positions(points, point_map, frame, distinct, positions, choices.move_fraction);
   return stats;
 }
 

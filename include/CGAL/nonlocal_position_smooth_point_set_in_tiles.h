@@ -43,6 +43,7 @@ inline auto tile_parameters(const Tile_settings& s, double radius, const std::fu
            CGAL::Nonlocal_smoothing::parameters::number_of_neighbors(s.k),
            CGAL::Nonlocal_smoothing::parameters::peer_window_size(s.window),
            CGAL::Nonlocal_smoothing::parameters::wide_fit_size(s.wide_k),
+           CGAL::Nonlocal_smoothing::parameters::move_fraction(s.move_fraction),
            CGAL::Nonlocal_smoothing::parameters::sheet_following(s.sheet_fits ? Sheet_following::ALWAYS
                                                                              : Sheet_following::NEVER));
 }
@@ -89,23 +90,28 @@ inline double neighbor_radius_quantile(const Neighbor_index& index, const std::v
 }
 
 // The settings of a run in tiles of a cloud of `n` points, measured on `sample` (the core points of
-// one tile, in the input's units): whether the fits follow the sheets and the improved variant's
-// default K from its pilot on that tile (as the public function measures them on the whole cloud,
-// with the paper's table for n points), the default window 5K, the wide fits' patch as given or as
+// one tile, in the input's units): whether the fits follow the sheets, the fraction of the moves
+// applied and the improved variant's default K from its pilot on that tile (as the public function
+// measures them on the whole cloud, with the paper's table for n points), the default window 5K, the wide fits' patch as given or as
 // the public function chooses it for that K (sheet fits, no `radius`), and the halo of
 // `tile_halo_width()` at the measured window and patch radii (the wide patch's, where there is one).
-// `k` or `window` 0 means the default.
+// `k` or `window` 0 means the default, an empty `move_fraction` the one from the data (a given one
+// is checked by the caller).
 template <typename ConcurrencyTag>
 Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, std::size_t n, unsigned int k,
                                     unsigned int window, unsigned int iterations,
                                     Sheet_following sheet_following = Sheet_following::FROM_DATA,
-                                    double radius = 0., std::optional<unsigned int> wide_k = std::nullopt)
+                                    double radius = 0., std::optional<unsigned int> wide_k = std::nullopt,
+                                    std::optional<double> move_fraction = std::nullopt)
 {
   Normalized_frame frame(sample.begin(), sample.end(), CGAL::Identity_property_map<Eigen::Vector3d>());
   const std::vector<Eigen::Vector3d> positions = distinct_positions(frame.take_points()).points;
   const Neighbor_index index(positions);
   Tile_settings s;
-  s.sheet_fits = sheet_fits_chosen(sheet_following, positions, index, CGAL::Nonlocal_smoothing::default_number_of_neighbors(n));
+  const Choices_from_data choices = choose_from_data(sheet_following, move_fraction, positions, index,
+                                                     CGAL::Nonlocal_smoothing::default_number_of_neighbors(n));
+  s.sheet_fits = choices.sheet_fits;
+  s.move_fraction = choices.move_fraction;
   s.k = k != 0 ? k : default_patch_size<ConcurrencyTag>(Variant::IMPROVED, s.sheet_fits, positions, &index, n);
   s.window = window != 0 ? window : CGAL::Nonlocal_smoothing::default_peer_window_size(s.k);
   s.wide_k = wide_k ? *wide_k : (s.sheet_fits && radius == 0. ? Wide_fit_rule().wide_size(s.k, n) : 0u);
@@ -150,7 +156,7 @@ Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, 
    \param tile_points the most points in a tile's core
    \param np the named parameters of `nonlocal_position_smooth_point_set()` that the improved
              variant reads: `point_map`, `geom_traits`, `number_of_neighbors`, `neighbor_radius`,
-             `number_of_iterations`, `peer_window_size`, `sheet_following`, `wide_fit_size`,
+             `number_of_iterations`, `peer_window_size`, `sheet_following`, `wide_fit_size`, `move_fraction`,
              `callback` (called with the progress of the whole run; a `false` leaves every point
              unchanged).
 
@@ -199,6 +205,9 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
   std::optional<unsigned int> wide_k;
   if(!parameters::is_default_parameter<NamedParameters, NLnp::wide_fit_size_t>::value)
     wide_k = choose_parameter(get_parameter(np, NLnp::wide_fit_size), 0u);
+  const std::optional<double> move_fraction =
+    choose_parameter(get_parameter(np, NLnp::move_fraction), std::optional<double>());
+  NL::check_move_fraction(move_fraction);
   const std::function<bool(double)> callback = choose_parameter(get_parameter(np, internal_np::callback),
                                                                 std::function<bool(double)>());
 
@@ -223,7 +232,7 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
   const NL::Tile_settings settings = NL::measure_tile_settings<ConcurrencyTag>(
     NL::largest_core([&coords](const auto& f) { std::for_each(coords.begin(), coords.end(), f); },
                      Tiling(sample, stride, tile_points, 0.)),
-    n, k, window, iterations, sheet_following, radius, wide_k);
+    n, k, window, iterations, sheet_following, radius, wide_k, move_fraction);
   if(tile_points < 2 * std::size_t(settings.window + 1))
     throw std::invalid_argument(who + "tile_points must be at least twice the peer window + 1 (" +
                                 std::to_string(2 * std::size_t(settings.window + 1)) + ")");
@@ -244,6 +253,7 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
   stats.peer_window_size = settings.window;
   stats.sheet_following_fits = settings.sheet_fits;
   stats.wide_fit_size = settings.wide_k;
+  stats.move_fraction = settings.move_fraction;
   stats.number_of_tiles = tiling.size();
   stats.points_in_halos = total - n;
 

@@ -38,6 +38,8 @@ class Statistics(TypedDict):
     peer_window_size: int
     sheet_following_fits: bool
     wide_fit_size: int
+    move_fraction: float
+    median_noise_excess: float
     similarity_threshold: float
     bounding_box_diagonal: float
     iterations_done: int
@@ -59,6 +61,7 @@ def smooth(
     peer_window: Optional[int] = None,
     sheet_fits: Optional[Literal["auto", "always", "never"]] = None,
     wide_fit_size: Optional[int] = None,
+    move_fraction: Optional[float] = None,
     theta: Optional[float] = None,
     scheme: Optional[Literal[1, 2]] = None,
     max_similar: Optional[int] = None,
@@ -78,6 +81,7 @@ def smooth(
     peer_window: Optional[int] = None,
     sheet_fits: Optional[Literal["auto", "always", "never"]] = None,
     wide_fit_size: Optional[int] = None,
+    move_fraction: Optional[float] = None,
     theta: Optional[float] = None,
     scheme: Optional[Literal[1, 2]] = None,
     max_similar: Optional[int] = None,

@@ -23,12 +23,13 @@ _ENTRY = np.dtype([("index", "<u8"), ("xyz", "<f8", (3,))])
 _CORE = np.uint64(1) << np.uint64(63)
 
 
-def _smooth_tile(tile_path, result_path, k, peer_window, sheet_fits, wide_fit_size, iterations, threads):
+def _smooth_tile(tile_path, result_path, k, peer_window, sheet_fits, wide_fit_size, move_fraction, iterations,
+                 threads):
     """One Dask task: smooths a tile file into its result file; returns the summed displacement."""
     entries = np.fromfile(tile_path, dtype=_ENTRY)
     points = np.ascontiguousarray(entries["xyz"])
     smoothed = smooth(points, k=k, peer_window=peer_window, sheet_fits=sheet_fits, wide_fit_size=wide_fit_size,
-                      iterations=iterations, threads=threads)
+                      move_fraction=move_fraction, iterations=iterations, threads=threads)
     core = (entries["index"] & _CORE) != 0
     result = entries[core]
     result["xyz"] = smoothed[core]
@@ -52,7 +53,8 @@ def smooth_tiled(input_path, output_path, *, client=None, tile_points=1_000_000,
         The most core points of a tile (each is read with its halo).
     k, peer_window, wide_fit_size, iterations : int or None
         The improved variant's parameters (as in ``smooth()``); None for the defaults, measured once
-        for all tiles (as is the choice of the sheet-following fits, ``sheet_fits`` of ``smooth()``).
+        for all tiles (as are the choice of the sheet-following fits and the fraction of the moves,
+        ``sheet_fits`` and ``move_fraction`` of ``smooth()``).
     threads_per_task : int or None
         Threads of each task's smooth() (None: all cores of its worker).
     binary : bool or None
@@ -61,7 +63,7 @@ def smooth_tiled(input_path, output_path, *, client=None, tile_points=1_000_000,
         How often Dask retries a failed task.
 
     Returns a dict: the points, tiles, halo points, K, peer window, the sheet fits ("always" or
-    "never"), the wide fits' patch (0 for none), iterations, halo width and the mean displacement. Only x, y, z are written (doubles). The tiles' files go to a hidden scratch
+    "never"), the wide fits' patch (0 for none), the move fraction, iterations, halo width and the mean displacement. Only x, y, z are written (doubles). The tiles' files go to a hidden scratch
     directory next to the output, which the workers must see (a shared file system on a cluster);
     it is removed at the end. A tile that fails for good raises its error, and no output is
     written. Raises OSError on an unreadable input and ValueError on bad parameters.
@@ -87,7 +89,8 @@ def smooth_tiled(input_path, output_path, *, client=None, tile_points=1_000_000,
         tiles = len(plan["reach"])
         futures = [client.submit(_smooth_tile, os.path.join(scratch, "tile-%d.bin" % t),
                                  os.path.join(scratch, "result-%d.bin" % t), plan["k"], plan["peer_window"],
-                                 plan["sheet_fits"], plan["wide_fit_size"], plan["iterations"], threads_per_task, key="nonlocal-tile-%d-%s" % (t, scratch),
+                                 plan["sheet_fits"], plan["wide_fit_size"], plan["move_fraction"], plan["iterations"],
+                                 threads_per_task, key="nonlocal-tile-%d-%s" % (t, scratch),
                                  retries=retries, pure=False)
                    for t in range(tiles)]
         displacement = 0.
@@ -108,5 +111,5 @@ def smooth_tiled(input_path, output_path, *, client=None, tile_points=1_000_000,
     n = plan["points"]
     return {"points": n, "tiles": tiles, "points_in_halos": sum(plan["reach"]) - n, "k": plan["k"],
             "peer_window": plan["peer_window"], "sheet_fits": plan["sheet_fits"], "wide_fit_size": plan["wide_fit_size"],
-            "iterations": plan["iterations"], "halo": plan["halo"],
+            "move_fraction": plan["move_fraction"], "iterations": plan["iterations"], "halo": plan["halo"],
             "mean_displacement": displacement / n, "dropped": plan["dropped"]}

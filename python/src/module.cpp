@@ -156,6 +156,7 @@ py::dict to_dict(const Statistics& s)
                   "number_of_distinct_points"_a = s.number_of_distinct_points,
                   "number_of_neighbors"_a = s.number_of_neighbors, "peer_window_size"_a = s.peer_window_size,
                   "sheet_following_fits"_a = s.sheet_following_fits, "wide_fit_size"_a = s.wide_fit_size,
+                  "move_fraction"_a = s.move_fraction, "median_noise_excess"_a = s.median_noise_excess,
                   "similarity_threshold"_a = s.similarity_threshold,
                   "bounding_box_diagonal"_a = s.bounding_box_diagonal, "iterations_done"_a = s.iterations_done,
                   "interrupted"_a = s.interrupted, "mean_displacement"_a = s.mean_displacement,
@@ -197,7 +198,8 @@ Statistics smooth_rows_of(const Rows& rows, const Request& request, const std::f
 
 py::object smooth(const py::object& points, const py::object& variant, const py::object& k,
                   const py::object& iterations, const py::object& radius, const py::object& peer_window,
-                  const py::object& sheet_fits, const py::object& wide_fit_size, const py::object& theta, const py::object& scheme, const py::object& max_similar,
+                  const py::object& sheet_fits, const py::object& wide_fit_size, const py::object& move_fraction,
+                  const py::object& theta, const py::object& scheme, const py::object& max_similar,
                   const py::object& descriptor_frame, const py::object& threads, const py::object& progress,
                   bool return_statistics)
 {
@@ -209,6 +211,7 @@ py::object smooth(const py::object& points, const py::object& variant, const py:
   r.peer_window_size = optional_integer<unsigned int>(peer_window, "peer_window", "peer_window_size");
   r.sheet_following = parse_sheet_fits(sheet_fits);
   r.wide_fit_size = optional_integer<unsigned int>(wide_fit_size, "wide_fit_size", "wide_fit_size");
+  r.move_fraction = optional_number(move_fraction, "move_fraction");
   r.similarity_threshold = optional_number(theta, "theta");
   r.iteration_scheme = parse_scheme(scheme);
   r.maximum_similar_patches = optional_integer<std::size_t>(max_similar, "max_similar", "maximum_similar_patches");
@@ -242,7 +245,7 @@ py::object smooth(const py::object& points, const py::object& variant, const py:
   return std::move(result);
 }
 
-const char* smooth_doc = R"doc(smooth(points, *, variant="default", k=None, iterations=None, radius=None, peer_window=None, sheet_fits=None, wide_fit_size=None, theta=None, scheme=None, max_similar=None, descriptor_frame=None, threads=None, progress=None, return_statistics=False)
+const char* smooth_doc = R"doc(smooth(points, *, variant="default", k=None, iterations=None, radius=None, peer_window=None, sheet_fits=None, wide_fit_size=None, move_fraction=None, theta=None, scheme=None, max_similar=None, descriptor_frame=None, threads=None, progress=None, return_statistics=False)
 
 Remove noise from a 3D point cloud while keeping its sharp features, with
 CGAL::nonlocal_position_smooth_point_set(); returns the smoothed points.
@@ -281,6 +284,15 @@ wide_fit_size : int, optional
     the two agree within the noise (0: none; otherwise > K). Default: 4K
     where K <= 16, 2K where K >= 45, none between and with a radius.
     Where they run the wide fits add about 70% to the time.
+move_fraction : float, optional
+    Improved variant only: every point is moved by this fraction of its
+    smoothed displacement (0 < move_fraction <= 1). Default: from the data,
+    1 except on clouds whose noise is below 0.8 point spacing and whose
+    noise balls hold much more than the noise (walls, fins or rims thinner
+    than the patches), where it is (0.15 / x)^1.5 for the median ball's
+    excess x > 0.15 over the noise; the statistics report it
+    ("move_fraction", and the ball's residual over the noise,
+    "median_noise_excess").
 theta : float, optional
     Paper's variant only: similarity_threshold (> 0), in the frame where the
     bounding-box diagonal is 1. Default 0.01.
@@ -309,7 +321,8 @@ Raises
 ValueError
     Bad input or parameter, with the C++ library's message (empty input, not
     more than K distinct points, K < 3, a peer window smaller than K, a
-    wide fit size not above K or not below the distinct points, theta <= 0,
+    wide fit size not above K or not below the distinct points, a move
+    fraction outside (0, 1], theta <= 0,
     zero iterations, a negative radius, NaN or infinite coordinates, all
     points identical, a parameter of the other variant);
     also a wrong shape, string choice or an integer out of the C++ type's range.
@@ -340,7 +353,7 @@ PYBIND11_MODULE(_core, m)
   m.def("smooth", &NLpy::smooth, py::arg("points"), py::kw_only(), py::arg("variant") = "default",
         py::arg("k") = py::none(), py::arg("iterations") = py::none(), py::arg("radius") = py::none(),
         py::arg("peer_window") = py::none(), py::arg("sheet_fits") = py::none(),
-        py::arg("wide_fit_size") = py::none(), py::arg("theta") = py::none(), py::arg("scheme") = py::none(),
+        py::arg("wide_fit_size") = py::none(), py::arg("move_fraction") = py::none(), py::arg("theta") = py::none(), py::arg("scheme") = py::none(),
         py::arg("max_similar") = py::none(), py::arg("descriptor_frame") = py::none(),
         py::arg("threads") = py::none(), py::arg("progress") = py::none(), py::arg("return_statistics") = false,
         NLpy::smooth_doc);

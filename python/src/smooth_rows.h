@@ -31,6 +31,7 @@ struct Request
   std::optional<unsigned int> peer_window_size;
   std::optional<Sheet_following> sheet_following;
   std::optional<unsigned int> wide_fit_size;
+  std::optional<double> move_fraction;
   // The paper's. The scheme is kept as its number so that a wrong one reaches the library's check.
   std::optional<double> similarity_threshold;
   std::optional<int> iteration_scheme;

@@ -76,7 +76,9 @@ Statistics smooth_rows(Scalar* rows, std::size_t n, const Request& r, const std:
       return run(NLP::combine(common, NLP::maximum_similar_patches(*r.maximum_similar_patches)));
     if(r.descriptor_frame)
       return run(NLP::combine(common, NLP::descriptor_frame(*r.descriptor_frame)));
-    const auto improved = NLP::combine(common, NLP::sheet_following(r.sheet_following.value_or(Sheet_following::FROM_DATA)));
+    // An empty move fraction is the library's choice from the data.
+    const auto improved = NLP::combine(common, NLP::sheet_following(r.sheet_following.value_or(Sheet_following::FROM_DATA)),
+                                       NLP::move_fraction(r.move_fraction));
     return with_optional(r.number_of_neighbors, k, improved, [&](const auto& with_k) {
       return with_optional(r.peer_window_size, [](unsigned int v) { return NLP::peer_window_size(v); }, with_k,
                            [&](const auto& with_window) {
@@ -91,6 +93,8 @@ Statistics smooth_rows(Scalar* rows, std::size_t n, const Request& r, const std:
     return run(NLP::combine(common, NLP::sheet_following(*r.sheet_following)));
   if(r.wide_fit_size)
     return run(NLP::combine(common, NLP::wide_fit_size(*r.wide_fit_size)));
+  if(r.move_fraction)
+    return run(NLP::combine(common, NLP::move_fraction(*r.move_fraction)));
   // Any int is a value of Iteration_scheme's underlying type; the library rejects unknown ones.
   const auto paper = NLP::combine(
     common,

@@ -33,6 +33,7 @@ py::dict plan_to_dict(const T::Tile_plan& plan)
   return py::dict("points"_a = plan.points, "binary_input"_a = plan.binary_input, "dropped"_a = plan.dropped,
                   "tile_points"_a = plan.tile_points, "k"_a = plan.settings.k, "peer_window"_a = plan.settings.window,
                   "sheet_fits"_a = plan.settings.sheet_fits ? "always" : "never", "wide_fit_size"_a = plan.settings.wide_k,
+                  "move_fraction"_a = plan.settings.move_fraction,
                   "iterations"_a = plan.settings.iterations, "halo"_a = plan.settings.halo, "reach"_a = plan.reach);
 }
 

@@ -61,6 +61,9 @@ def test_all_points_identical():
     (dict(wide_fit_size=5), "wide_fit_size must be 0 or larger than number_of_neighbors"),  # default K >= 12
     (dict(k=10, wide_fit_size=40, radius=0.1),
      "wide_fit_size applies to k-nearest patches: it cannot be combined with neighbor_radius"),
+    (dict(move_fraction=0.0), "move_fraction must lie in (0, 1]"),
+    (dict(move_fraction=1.5), "move_fraction must lie in (0, 1]"),
+    (dict(move_fraction=np.nan), "move_fraction must lie in (0, 1]"),
     (dict(variant="paper", theta=0.0), "similarity_threshold must be positive and finite"),
     (dict(variant="paper", theta=-1), "similarity_threshold must be positive and finite"),
     (dict(variant="paper", theta=np.inf), "similarity_threshold must be positive and finite"),
@@ -95,6 +98,11 @@ def test_the_peer_window_is_rejected_by_the_paper_variant():
 def test_the_wide_fits_are_rejected_by_the_paper_variant():
     raises_exactly(ValueError, LIB + "wide_fit_size is a parameter of the improved variant (Variant::IMPROVED) only",
                    noisy_cube(200), variant="paper", wide_fit_size=40)
+
+
+def test_the_move_fraction_is_rejected_by_the_paper_variant():
+    raises_exactly(ValueError, LIB + "move_fraction is a parameter of the improved variant (Variant::IMPROVED) only",
+                   noisy_cube(200), variant="paper", move_fraction=0.5)
 
 
 def test_the_sheet_fits_are_rejected_by_the_paper_variant():

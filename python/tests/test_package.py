@@ -36,7 +36,7 @@ def test_every_stub_keyword_is_accepted_and_documented():
     for name in keywords:
         assert name + " :" in smooth.__doc__
     improved = {k: v for k, v in dict(k=10, iterations=1, radius=0.0, peer_window=50, sheet_fits="always", wide_fit_size=30,
-                                      threads=1, progress=None,
+                                      move_fraction=1.0, threads=1, progress=None,
                                       return_statistics=False, variant="improved").items()}
     paper = dict(variant="paper", k=10, theta=0.05, scheme=2, max_similar=30, descriptor_frame="input_axes")
     assert set(improved) | set(paper) == set(keywords)

@@ -33,6 +33,7 @@ CASES = [
     (dict(k=12, iterations=1, peer_window=40), ["-k", "12", "-n", "1", "--peer-window", "40"]),
     (dict(k=12, wide_fit_size=30), ["-k", "12", "--wide-fit-size", "30"]),
     (dict(k=12, wide_fit_size=0), ["-k", "12", "--wide-fit-size", "0"]),
+    (dict(k=12, move_fraction=0.5), ["-k", "12", "--move-fraction", "0.5"]),
     (dict(k=12, radius=0.08, threads=1), ["-k", "12", "--radius", "0.08", "--sequential"]),
     (dict(variant="paper", k=12, theta=0.02, scheme=2, iterations=2, max_similar=60,
           descriptor_frame="input_axes", threads=2),

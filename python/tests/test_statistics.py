@@ -24,6 +24,9 @@ def test_the_default_call_reports_the_library_defaults():
     k = stats["number_of_neighbors"]
     assert stats["wide_fit_size"] == (4 * k if k <= 16 else 2 * k if k >= 45 else 0)
     assert stats["iterations_done"] == 2 and len(stats["iterations"]) == 2
+    # The cloud's noise-ball reading; a cube with flat faces and low noise keeps its full moves.
+    assert stats["median_noise_excess"] > 0.5
+    assert stats["move_fraction"] == 1.0
     assert stats["interrupted"] is False
     assert stats["bounding_box_diagonal"] == pytest.approx(np.linalg.norm(points.max(0) - points.min(0)), rel=1e-12)
     moved = np.linalg.norm(out - points, axis=1).mean()

@@ -162,7 +162,11 @@ po::options_description improved_variant_options()
       "it agrees with the patch's own (0 = none; default " + std::to_string(wide.factor) + "K where K <= " +
       std::to_string(wide.up_to) + ", " + std::to_string(wide.large_factor) + "K where K >= " +
       std::to_string(wide.large_from) + ", none between or with --radius; about 70% more time where it runs)")
-       .c_str());
+       .c_str())
+    ("move-fraction", po::value<std::string>()->value_name("F"),
+     "move each point by the fraction F of its smoothed displacement (0 < F <= 1; default: 1, except on "
+     "clouds made mostly of parts thinner than the patches, where the moves are shortened from a reading "
+     "of the noise)");
   return d;
 }
 
@@ -214,6 +218,12 @@ bool set_smoothing_option(Smoothing_options& o, const std::string& name, const s
     o.peer_window = static_cast<unsigned int>(parse_unsigned(written, value, 3, max_peer_window));
   else if(name == "wide-fit-size")
     o.wide_fit_size = static_cast<unsigned int>(parse_unsigned(written, value, 0, max_wide_fit_size));
+  else if(name == "move-fraction")
+  {
+    o.move_fraction = parse_number(written, value, 0, false);
+    if(*o.move_fraction > 1.)
+      bad_value(written, "a number > 0 and <= 1", value);
+  }
   else if(name == "sheet-fits")
   {
     const std::string v = parse_choice(written, value, {"auto", "always", "never"});
@@ -266,6 +276,8 @@ void check_smoothing_options(const Smoothing_options& o)
     throw Option_error(written("sheet-fits") + " applies to the improved variant only, not to the paper's");
   else if(o.wide_fit_size)
     throw Option_error(written("wide-fit-size") + " applies to the improved variant only, not to the paper's");
+  else if(o.move_fraction)
+    throw Option_error(written("move-fraction") + " applies to the improved variant only, not to the paper's");
   if(o.sequential && o.threads)
     throw Option_error(written("sequential") + " and " + written("threads") + " exclude each other");
   if(o.peer_window && o.neighbors && *o.peer_window < *o.neighbors)

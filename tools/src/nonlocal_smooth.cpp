@@ -111,6 +111,8 @@ void print_improved_parameters(std::ostream& os, const NL::Statistics& st)
   os << ", peer window = " << st.peer_window_size << ", sheet fits = " << (st.sheet_following_fits ? "yes" : "no");
   if(st.wide_fit_size != 0)
     os << ", wide fits = " << st.wide_fit_size;
+  if(st.move_fraction != 1.)
+    os << ", moves x " << st.move_fraction;
 }
 
 void print_summary(std::ostream& os, const T::Options& o, const NL::Statistics& st, double read_seconds,

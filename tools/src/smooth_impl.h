@@ -34,7 +34,7 @@ Tile_settings tile_settings_with(const std::vector<Eigen::Vector3d>& core, std::
     core, n, options.neighbors.value_or(0u), options.peer_window.value_or(0u),
     options.iterations.value_or(CGAL::Nonlocal_smoothing::default_number_of_iterations(options.chosen_variant())),
     options.sheet_following.value_or(CGAL::Nonlocal_smoothing::Sheet_following::FROM_DATA),
-    options.radius.value_or(0.), options.wide_fit_size);
+    options.radius.value_or(0.), options.wide_fit_size, options.move_fraction);
 }
 
 } // namespace nonlocal_smooth_tool

@@ -75,6 +75,7 @@ Tile_outcome smooth_tile_file(const std::string& dir, std::size_t t, const Tile_
   tile_options.neighbors = plan.settings.k;
   tile_options.peer_window = plan.settings.window;
   tile_options.wide_fit_size = plan.settings.wide_k;
+  tile_options.move_fraction = plan.settings.move_fraction;
   tile_options.iterations = plan.settings.iterations;
   tile_options.sheet_following = plan.settings.sheet_fits ? CGAL::Nonlocal_smoothing::Sheet_following::ALWAYS
                                                           : CGAL::Nonlocal_smoothing::Sheet_following::NEVER;
@@ -162,6 +163,7 @@ Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string
   report.stats.peer_window_size = plan.settings.window;
   report.stats.sheet_following_fits = plan.settings.sheet_fits;
   report.stats.wide_fit_size = plan.settings.wide_k;
+  report.stats.move_fraction = plan.settings.move_fraction;
   report.stats.iterations_done = plan.settings.iterations;
   report.stats.number_of_tiles = plan.tiles();
   report.stats.points_in_halos = total - n;

@@ -104,7 +104,7 @@ help)
   run --help; expect_rc 0
   echo "$OUT" | grep -q "^Usage: nonlocal_smooth INPUT OUTPUT" || fail "no usage line"
   for o in --neighbors --threshold --iterations --scheme --max-similar --sequential --threads --variant \
-           --in-place --force --quiet --binary --ascii --version --radius --peer-window --wide-fit-size --theta \
+           --in-place --force --quiet --binary --ascii --version --radius --peer-window --wide-fit-size --move-fraction --theta \
            --descriptor-frame; do
     echo "$OUT" | grep -q -- "$o" || fail "--help does not mention $o"
   done
@@ -324,7 +324,9 @@ summary)
   done
   # The improved variant has no threshold or scheme, but a peer window (5K by default).
   run "${SMALL[@]}" --iterations 2 in.xyz default.xyz; expect_rc 0
-  echo "$OUT" | grep -qF "K = 10, peer window = 50, sheet fits = yes, wide fits = 40, iterations = 2, variant = improved (default)" || fail "default summary: $OUT"
+  # The 300 points have sharp edges and almost no noise: their noise balls read an excess just above
+  # the move fraction's limit, so the summary may give the fraction (0.99) before the iterations.
+  echo "$OUT" | grep -qE "K = 10, peer window = 50, sheet fits = yes, wide fits = 40(, moves x 0\.9[0-9]*)?, iterations = 2, variant = improved \(default\)" || fail "default summary: $OUT"
   echo "$OUT" | grep -q "theta = \|scheme = " && fail "theta or scheme reported for the improved variant: $OUT"
   echo "$OUT" | grep -qF "mean weighted peers" || fail "improved summary lacks the peer count: $OUT"
   echo "$OUT" | grep -q "wide fits taken        [0-9.]*% (iteration 1), [0-9.]*% (iteration 2)$" ||
@@ -369,11 +371,15 @@ variants)
   cmp -s improved.xyz window.xyz && fail "--peer-window changed nothing"
   # The wide fits: 4K by default at this K; another size, or none.
   run "${SMALL[@]}" --wide-fit-size 25 in.xyz wide.xyz; expect_rc 0
-  echo "$OUT" | grep -qF "sheet fits = yes, wide fits = 25, iterations" || fail "wide fit size not reported: $OUT"
+  echo "$OUT" | grep -qE "sheet fits = yes, wide fits = 25(, moves x [0-9.]*)?, iterations" || fail "wide fit size not reported: $OUT"
   cmp -s improved.xyz wide.xyz && fail "--wide-fit-size 25 changed nothing"
   run "${SMALL[@]}" --wide-fit-size 0 in.xyz narrow.xyz; expect_rc 0
   echo "$OUT" | grep -qF "wide fit" && fail "--wide-fit-size 0 still reports wide fits: $OUT"
   cmp -s improved.xyz narrow.xyz && fail "--wide-fit-size 0 changed nothing"
+  # A given fraction of the moves: reported, and a different result.
+  run "${SMALL[@]}" --move-fraction 0.5 in.xyz half.xyz; expect_rc 0
+  echo "$OUT" | grep -qF "moves x 0.5" || fail "move fraction not reported: $OUT"
+  cmp -s improved.xyz half.xyz && fail "--move-fraction 0.5 changed nothing"
   run "${PAPER[@]}" --descriptor-frame input-axes in.xyz axes.xyz; expect_rc 0
   echo "$OUT" | grep -qF "descriptor frame = input-axes" || fail "descriptor frame not reported: $OUT"
   run "${PAPER[@]}" --max-similar 5 --radius 0.5 in.xyz capped.xyz; expect_rc 0
@@ -395,6 +401,10 @@ variants)
   expect_failure 2 "--wide-fit-size is for k-nearest patches, not with --radius" \
     "${SMALL[@]}" --wide-fit-size 40 --radius 0.5 in.xyz x.xyz
   expect_failure 2 "--wide-fit-size: expected" "${SMALL[@]}" --wide-fit-size -1 in.xyz x.xyz
+  expect_failure 2 "--move-fraction applies to the improved variant only, not to the paper's$" \
+    "${PAPER[@]}" --move-fraction 0.5 in.xyz x.xyz
+  expect_failure 2 "--move-fraction: expected a number > 0 and <= 1" "${SMALL[@]}" --move-fraction 1.5 in.xyz x.xyz
+  expect_failure 2 "--move-fraction: expected a number > 0" "${SMALL[@]}" --move-fraction 0 in.xyz x.xyz
   # With a default K the library checks the size against the K it measures.
   expect_failure 1 "wide_fit_size must be 0 or larger than number_of_neighbors" --wide-fit-size 5 in.xyz x.xyz
   # A default K is at least 12: a smaller window is the library's error.

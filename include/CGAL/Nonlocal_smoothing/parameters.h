@@ -120,6 +120,7 @@ enum peer_window_size_t { peer_window_size };
 enum descriptor_frame_t { descriptor_frame };
 enum sheet_following_t { sheet_following };
 enum wide_fit_size_t { wide_fit_size };
+enum move_fraction_t { move_fraction };
 
 } // namespace internal_np
 /// \endcond
@@ -190,6 +191,7 @@ CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(peer_window_size)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(descriptor_frame)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(sheet_following)
 CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(wide_fit_size)
+CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER(move_fraction)
 /// @}
 
 #undef CGAL_NONLOCAL_SMOOTHING_ADD_PARAMETER

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 /// \cond SKIP_IN_MANUAL
@@ -96,6 +97,7 @@ Data_scale estimate_data_scale(const std::vector<Eigen::Vector3d>& positions)
 struct Noise_ball_scale : Data_scale
 {
   double median_excess = 0.;
+  double ball_radius = 0.; // the median radius R of the last round's balls
 };
 
 struct Noise_ball
@@ -146,6 +148,7 @@ inline Noise_ball_scale estimate_data_scale_on_noise_balls(const std::vector<Eig
     std::nth_element(residuals.begin() + std::ptrdiff_t(q), residuals.begin() + std::ptrdiff_t(half), residuals.end());
     scale.median_excess = m > 0. ? residuals[half] / m : 0.;
     const double R = median_of(radii);
+    scale.ball_radius = R;
     // The smaller root of 3 s^4 - (R^2 + m^2) s^2 + m^2 R^2 = 0 (s = sigma): the one below R / sqrt(3).
     const double a = R * R + m * m;
     const double s2 = (a - std::sqrt((std::max)(0., a * a - 12. * m * m * R * R))) / 6.;
@@ -206,14 +209,26 @@ struct Sheet_rule
   double thin_parts_excess = 1.065;
 };
 
-inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
-                           unsigned int table_k)
+// The noise-ball reading the improved variant's choices from the data are made on, its balls capped
+// at twice the paper's K for the cloud size (`table_k`).
+inline Noise_ball_scale read_noise_balls(const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
+                                         unsigned int table_k)
 {
   Noise_ball ball;
   ball.k_cap = 2 * table_k;
-  const Noise_ball_scale reading = estimate_data_scale_on_noise_balls(positions, index, ball);
+  return estimate_data_scale_on_noise_balls(positions, index, ball);
+}
+
+inline bool sheet_fits_pay(const Noise_ball_scale& reading)
+{
   const Sheet_rule rule;
   return !(reading.noise_to_spacing() > rule.high_noise_ratio) || reading.median_excess > rule.thin_parts_excess;
+}
+
+inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
+                           unsigned int table_k)
+{
+  return sheet_fits_pay(read_noise_balls(positions, index, table_k));
 }
 
 inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions)
@@ -225,14 +240,88 @@ inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions)
 }
 
 // Whether the improved variant's fits follow each point's sheet: as `choice` says, or as
-// sheet_fits_pay() measures when it says FROM_DATA. `table_k`: the paper's K for the whole cloud.
-inline bool sheet_fits_chosen(CGAL::Nonlocal_smoothing::Sheet_following choice,
-                              const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
-                              unsigned int table_k)
+// sheet_fits_pay() finds on the noise balls' `reading` when it says FROM_DATA.
+inline bool sheet_fits_chosen(CGAL::Nonlocal_smoothing::Sheet_following choice, const Noise_ball_scale& reading)
 {
   if(choice == CGAL::Nonlocal_smoothing::Sheet_following::FROM_DATA)
-    return sheet_fits_pay(positions, index, table_k);
+    return sheet_fits_pay(reading);
   return choice == CGAL::Nonlocal_smoothing::Sheet_following::ALWAYS;
+}
+
+// The fraction of its smoothed displacement every point of a cloud is moved by, from the noise
+// balls' `reading`: 1, unless the noise is below `low_noise_ratio` spacings and the median ball holds
+// an excess x (below) above `excess_limit`, where it is (excess_limit / x)^power.
+//
+// Why: a ball that holds more than noise takes in structure smaller than itself (the other side of
+// a wall, a fin, a rim, a crease), and a patch of the improved variant is then fitted to that
+// structure too; its move is the noise plus the fit's error. Wiener's rule moves a point by
+// sigma^2 / (sigma^2 + b^2) of such a move, b being the fit's error; Move_damping applies it per
+// point, with the noise read on the fits, but on a cloud made mostly of such parts that noise reads
+// too high itself (pulley at 10k points and 1% noise: 1.85 times the true sigma, doc/design_notes.md,
+// "Scale from the data") and the moves stay too long everywhere. The median ball reads the same fact
+// once per cloud: its plain-fit residual is e = median_excess times the noise, so it holds
+// (e^2 - 1) sigma^2 besides the noise. The error of a quadric across a crease or a bend grows with
+// the ball's radius R (its mean square as R^2), and at low noise the balls are at least 24 points,
+// wider than 4 sigma; the excess is therefore read as on a ball of 4 sigma,
+// x = (e^2 - 1) (4 sigma / R)^2, which keeps sharp shapes sampled sparsely at low noise (sharp_sphere,
+// a cube) apart from the clouds of thin walls, whose excess is there once a ball reaches across them.
+// Measured on the PU-Net training split (doc/design_notes.md, "Moves shortened on clouds of thin
+// parts"): at 10k points and 1% noise focal-octa reads x = 0.61 and pulley 0.28, and no other shape
+// and cell of the split below 0.8 spacing of noise more than 0.10 (fish at 10k points and 1%).
+// Moving them by 0.12 and 0.4 of their displacement brings both below their noisy input (the
+// full moves leave them above it). From about 0.8 spacing of noise on, the clouds that read a high
+// excess lose with shorter moves: pulley and focal-octa at 50k points and 1% noise (ratio 0.97 and
+// 0.88, x = 0.48 and 0.29), and at 10k points and 2% and 3% noise (ratio 1.0 to 2.0) cad, fish,
+// twirl, cup and joint; there the fraction stays 1.
+struct Move_fraction_rule
+{
+  double low_noise_ratio = 0.8;
+  double excess_limit = 0.15;
+  double power = 1.5;
+  double ball_in_sigmas = 4.;
+
+  // x above: the median ball's mean square beyond the noise's, in sigma^2, as on a ball of
+  // `ball_in_sigmas` sigma; 0 where nothing was read.
+  double ball_excess(const Noise_ball_scale& reading) const
+  {
+    if(!(reading.ball_radius > 0.) || !(reading.median_excess > 1.))
+      return 0.;
+    const double scale = ball_in_sigmas * reading.sigma / reading.ball_radius;
+    return (reading.median_excess * reading.median_excess - 1.) * scale * scale;
+  }
+
+  double fraction(const Noise_ball_scale& reading) const
+  {
+    if(!(reading.noise_to_spacing() < low_noise_ratio))
+      return 1.;
+    const double x = ball_excess(reading);
+    return x > excess_limit ? std::pow(excess_limit / x, power) : 1.;
+  }
+};
+
+// The improved variant's two choices that the noise balls make unless they are given: whether the
+// fits follow the sheets and the fraction of the moves. The balls are read only where one of them is
+// left to the data. `given_fraction`: checked by the caller (check_move_fraction()).
+struct Choices_from_data
+{
+  bool sheet_fits = true;
+  double move_fraction = 1.;
+  double median_excess = 0.; // 0 where the balls were not read
+};
+
+inline Choices_from_data choose_from_data(CGAL::Nonlocal_smoothing::Sheet_following sheet_following,
+                                          const std::optional<double>& given_fraction,
+                                          const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
+                                          unsigned int table_k)
+{
+  Noise_ball_scale reading;
+  if(sheet_following == CGAL::Nonlocal_smoothing::Sheet_following::FROM_DATA || !given_fraction)
+    reading = read_noise_balls(positions, index, table_k);
+  Choices_from_data c;
+  c.sheet_fits = sheet_fits_chosen(sheet_following, reading);
+  c.move_fraction = given_fraction ? *given_fraction : Move_fraction_rule().fraction(reading);
+  c.median_excess = reading.median_excess;
+  return c;
 }
 
 // The default patch size K on `positions` (distinct, normalised): for the improved variant with

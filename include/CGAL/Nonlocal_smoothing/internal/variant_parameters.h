@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -49,6 +50,7 @@ void reject_parameters_of_other_variant(CGAL::Nonlocal_smoothing::Variant varian
     reject_if_given<NamedParameters, NLnp::peer_window_size_t>("peer_window_size", improved);
     reject_if_given<NamedParameters, NLnp::sheet_following_t>("sheet_following", improved);
     reject_if_given<NamedParameters, NLnp::wide_fit_size_t>("wide_fit_size", improved);
+    reject_if_given<NamedParameters, NLnp::move_fraction_t>("move_fraction", improved);
   }
   else
     throw std::invalid_argument("nonlocal_position_smooth_point_set: unknown variant");
@@ -89,6 +91,14 @@ inline void check_parameter_values(unsigned int k, unsigned int minimum_k, std::
                                 " distinct points, got " + std::to_string(n));
   if(wide_k != 0 && radius > 0.)
     throw std::invalid_argument(who + "wide_fit_size applies to k-nearest patches: it cannot be combined with neighbor_radius");
+}
+
+// A given move fraction (an empty one is chosen from the data) must lie in (0, 1]: the result is the
+// input moved by that fraction of the smoothed displacement.
+inline void check_move_fraction(const std::optional<double>& fraction)
+{
+  if(fraction && !(*fraction > 0. && *fraction <= 1.))
+    throw std::invalid_argument("nonlocal_position_smooth_point_set: move_fraction must lie in (0, 1]");
 }
 
 } // namespace internal

@@ -38,7 +38,9 @@ Statistics smooth_with_options(PointRange& points, PointMap point_map, const Smo
                  NLP::variant(variant));
   if(variant == Variant::IMPROVED)
   {
-    const auto improved = NLP::combine(common, NLP::sheet_following(o.sheet_following.value_or(Sheet_following::FROM_DATA)));
+    // An empty move fraction is the library's choice from the data.
+    const auto improved = NLP::combine(common, NLP::sheet_following(o.sheet_following.value_or(Sheet_following::FROM_DATA)),
+                                       NLP::move_fraction(o.move_fraction));
     const auto run = [&](const auto& np) { return CGAL::nonlocal_position_smooth_point_set<ConcurrencyTag>(points, np); };
     return with_optional(o.neighbors, [](unsigned int v) { return NLP::number_of_neighbors(v); }, improved,
                          [&](const auto& with_k) {

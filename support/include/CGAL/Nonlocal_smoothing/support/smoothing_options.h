@@ -48,6 +48,7 @@ struct Smoothing_options
   std::optional<unsigned int> peer_window;
   std::optional<Sheet_following> sheet_following;   // empty: chosen from the data
   std::optional<unsigned int> wide_fit_size;         // empty: the library's rule, 0 = no wide fits
+  std::optional<double> move_fraction;               // empty: chosen from the data
   // The paper's.
   std::optional<double> threshold;
   std::optional<Iteration_scheme> scheme;
@@ -67,7 +68,7 @@ struct Smoothing_options
 // The options, by group, for a program's option table and its --help; each option's long name is
 // the key set_smoothing_option() takes. Common: --variant, -k/--neighbors, --radius, -n/--iterations.
 boost::program_options::options_description common_smoothing_options();
-// --peer-window, --sheet-fits, --wide-fit-size.
+// --peer-window, --sheet-fits, --wide-fit-size, --move-fraction.
 boost::program_options::options_description improved_variant_options();
 // --theta/--threshold, --scheme, --max-similar, --descriptor-frame.
 boost::program_options::options_description paper_variant_options();
