@@ -102,7 +102,7 @@ int main()
     for(Eigen::Vector3d& x : q) x = 0.2 * (rotation * x) + Eigen::Vector3d(-4., 1., 9.);
     const NL::Neighbor_index qindex(q);
     NL_CHECK_CLOSE(NL::estimate_data_scale_on_noise_balls(q, qindex, wide).noise_to_spacing(), s.noise_to_spacing(), 1e-6);
-    const bool pay = NL::sheet_fits_pay(p, index, 50);
+    const bool pay = NL::sheet_fits_pay(NL::read_noise_balls(p, index, 50));
     NL::Noise_ball capped;
     capped.k_cap = 100;
     std::cout << "  ball cap 100: ratio " << NL::estimate_data_scale_on_noise_balls(p, index, capped).noise_to_spacing()
@@ -110,7 +110,11 @@ int main()
     if(ratio != 2.0) // 2 is close to the rule's 1.8 (read 1.89 here)
       NL_CHECK(pay == (ratio < NL::Sheet_rule().high_noise_ratio));
   }
-  NL_CHECK(NL::sheet_fits_pay(noisy_grid(4, 1., 0.1, 1))); // too few points to measure: the default
+  { // too few points to measure: the default
+    const std::vector<Eigen::Vector3d> tiny = noisy_grid(4, 1., 0.1, 1);
+    const NL::Neighbor_index tiny_index(tiny);
+    NL_CHECK(NL::sheet_fits_pay(NL::read_noise_balls(tiny, tiny_index, 50)));
+  }
 
   // A cloud made mostly of a part thinner than a noise ball: a second sheet 3 sigma above the first
   // over 70% of its area, noise 3 spacings, noise balls of at most 200 points (the cap of a 50k
@@ -134,8 +138,8 @@ int main()
     NL_CHECK(one.noise_to_spacing() > rule.high_noise_ratio && two.noise_to_spacing() > rule.high_noise_ratio);
     NL_CHECK(one.median_excess > 0.95 && one.median_excess < 1.04);
     NL_CHECK(two.median_excess > rule.thin_parts_excess);
-    NL_CHECK(!NL::sheet_fits_pay(single, single_index, 100));
-    NL_CHECK(NL::sheet_fits_pay(plate, plate_index, 100));
+    NL_CHECK(!NL::sheet_fits_pay(NL::read_noise_balls(single, single_index, 100)));
+    NL_CHECK(NL::sheet_fits_pay(NL::read_noise_balls(plate, plate_index, 100)));
     // Above the spacing the moves keep their length, whatever the excess.
     NL_CHECK(NL::Move_fraction_rule().fraction(two) == 1.);
   }
@@ -199,7 +203,7 @@ int main()
                                high_reading = NL::read_noise_balls(high, high_index, 50);
     NL_CHECK(NL::sheet_fits_chosen(Sheet_following::ALWAYS, high_reading));
     NL_CHECK(!NL::sheet_fits_chosen(Sheet_following::NEVER, low_reading));
-    NL_CHECK(NL::sheet_fits_chosen(Sheet_following::FROM_DATA, low_reading) == NL::sheet_fits_pay(low, low_index, 50));
+    NL_CHECK(NL::sheet_fits_chosen(Sheet_following::FROM_DATA, low_reading) == NL::sheet_fits_pay(low_reading));
     NL_CHECK(NL::sheet_fits_chosen(Sheet_following::FROM_DATA, low_reading));
     NL_CHECK(!NL::sheet_fits_chosen(Sheet_following::FROM_DATA, high_reading));
     NL_CHECK(NL::default_patch_size<CGAL::Sequential_tag>(Variant::IMPROVED, false, low, &low_index) == 50);

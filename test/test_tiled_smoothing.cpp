@@ -70,8 +70,13 @@ void test_one_tile_is_the_single_run(const std::vector<Point>& input)
   std::vector<Point> tiled = input, single = input;
   const NL::Statistics st = CGAL::nonlocal_position_smooth_point_set_in_tiles<CGAL::Sequential_tag>(
     tiled, input.size(), NLP::number_of_neighbors(k));
-  CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(single, NLP::number_of_neighbors(k));
+  const NL::Statistics ss =
+    CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(single, NLP::number_of_neighbors(k));
   NL_CHECK(st.number_of_tiles == 1 && st.points_in_halos == 0);
+  // One tile reads the noise balls on the whole cloud, as the single run does, on a sample of balls
+  // taken along its own order of the points (0.9967 against 0.9905 here).
+  NL_CHECK(st.median_noise_excess > 0.9 && std::abs(st.median_noise_excess - ss.median_noise_excess) < 0.02);
+  NL_CHECK(st.move_fraction == ss.move_fraction && st.sheet_following_fits == ss.sheet_following_fits);
   NL_CHECK(st.wide_fit_size == 4 * k); // K = 12: the wide fits of 48 points, as in the single run
   NL_CHECK(tiled == single);
   // The wide fits switched off reach the tiles too.

@@ -112,6 +112,7 @@ Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, 
                                                      CGAL::Nonlocal_smoothing::default_number_of_neighbors(n));
   s.sheet_fits = choices.sheet_fits;
   s.move_fraction = choices.move_fraction;
+  s.median_noise_excess = choices.median_excess;
   s.k = k != 0 ? k : default_patch_size<ConcurrencyTag>(Variant::IMPROVED, s.sheet_fits, positions, &index, n);
   s.window = window != 0 ? window : CGAL::Nonlocal_smoothing::default_peer_window_size(s.k);
   s.wide_k = wide_k ? *wide_k : (s.sheet_fits && radius == 0. ? Wide_fit_rule().wide_size(s.k, n) : 0u);
@@ -254,6 +255,7 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
   stats.sheet_following_fits = settings.sheet_fits;
   stats.wide_fit_size = settings.wide_k;
   stats.move_fraction = settings.move_fraction;
+  stats.median_noise_excess = settings.median_noise_excess;
   stats.number_of_tiles = tiling.size();
   stats.points_in_halos = total - n;
 

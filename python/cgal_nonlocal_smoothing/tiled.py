@@ -63,7 +63,9 @@ def smooth_tiled(input_path, output_path, *, client=None, tile_points=1_000_000,
         How often Dask retries a failed task.
 
     Returns a dict: the points, tiles, halo points, K, peer window, the sheet fits ("always" or
-    "never"), the wide fits' patch (0 for none), the move fraction, iterations, halo width and the mean displacement. Only x, y, z are written (doubles). The tiles' files go to a hidden scratch
+    "never"), the wide fits' patch (0 for none), the move fraction, the median noise ball's excess
+    over the noise that chose those two (0 where both were given), iterations, halo width and the
+    mean displacement. Only x, y, z are written (doubles). The tiles' files go to a hidden scratch
     directory next to the output, which the workers must see (a shared file system on a cluster);
     it is removed at the end. A tile that fails for good raises its error, and no output is
     written. Raises OSError on an unreadable input and ValueError on bad parameters.
@@ -111,5 +113,6 @@ def smooth_tiled(input_path, output_path, *, client=None, tile_points=1_000_000,
     n = plan["points"]
     return {"points": n, "tiles": tiles, "points_in_halos": sum(plan["reach"]) - n, "k": plan["k"],
             "peer_window": plan["peer_window"], "sheet_fits": plan["sheet_fits"], "wide_fit_size": plan["wide_fit_size"],
-            "move_fraction": plan["move_fraction"], "iterations": plan["iterations"], "halo": plan["halo"],
+            "move_fraction": plan["move_fraction"], "median_noise_excess": plan["median_noise_excess"],
+            "iterations": plan["iterations"], "halo": plan["halo"],
             "mean_displacement": displacement / n, "dropped": plan["dropped"]}

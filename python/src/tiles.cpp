@@ -34,6 +34,7 @@ py::dict plan_to_dict(const T::Tile_plan& plan)
                   "tile_points"_a = plan.tile_points, "k"_a = plan.settings.k, "peer_window"_a = plan.settings.window,
                   "sheet_fits"_a = plan.settings.sheet_fits ? "always" : "never", "wide_fit_size"_a = plan.settings.wide_k,
                   "move_fraction"_a = plan.settings.move_fraction,
+                  "median_noise_excess"_a = plan.settings.median_noise_excess,
                   "iterations"_a = plan.settings.iterations, "halo"_a = plan.settings.halo, "reach"_a = plan.reach);
 }
 

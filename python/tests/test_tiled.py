@@ -78,6 +78,8 @@ def test_equals_the_tool_and_the_single_run(cluster, sheet):
     # in the other: the two fits are up to 1.5 sigma apart at K = 12 (the library's wide_fits.h).
     assert np.median(distance) < 0.02 and np.percentile(distance, 99) < 0.1 and distance.max() < 2.0
     assert report["wide_fit_size"] == 48
+    # The noise balls' reading on a smooth sheet: about the noise itself, with the full moves.
+    assert 0.9 < report["median_noise_excess"] < 1.1 and report["move_fraction"] == 1.0
     assert not [f for f in os.listdir(d) if "nonlocal-tiles" in f]
 
 

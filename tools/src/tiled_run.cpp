@@ -164,6 +164,7 @@ Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string
   report.stats.sheet_following_fits = plan.settings.sheet_fits;
   report.stats.wide_fit_size = plan.settings.wide_k;
   report.stats.move_fraction = plan.settings.move_fraction;
+  report.stats.median_noise_excess = plan.settings.median_noise_excess;
   report.stats.iterations_done = plan.settings.iterations;
   report.stats.number_of_tiles = plan.tiles();
   report.stats.points_in_halos = total - n;

@@ -53,7 +53,8 @@ struct Statistics
   double move_fraction = 1;               ///< the fraction of its smoothed displacement each point was moved by (`move_fraction`)
   double median_noise_excess = 0;         ///< the improved variant's reading of the cloud: the median noise ball's residual over
                                           ///< the noise (about 1 on smooth single sheets; `sheet_following`, `move_fraction`),
-                                          ///< 0 where it was not read (both choices given, the paper's variant, a run in tiles)
+                                          ///< 0 where it was not read (both choices given, the paper's variant); a run in tiles
+                                          ///< reads it once, on the sample its settings are measured on
   double similarity_threshold = 0;        ///< \f$\theta\f$ actually used, in the normalised frame (0 with the improved variant)
   double bounding_box_diagonal = 0;       ///< length of the input's bounding-box diagonal (the unit of \f$\theta\f$)
   std::size_t iterations_done = 0;        ///< completed iterations

@@ -225,20 +225,6 @@ inline bool sheet_fits_pay(const Noise_ball_scale& reading)
   return !(reading.noise_to_spacing() > rule.high_noise_ratio) || reading.median_excess > rule.thin_parts_excess;
 }
 
-inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
-                           unsigned int table_k)
-{
-  return sheet_fits_pay(read_noise_balls(positions, index, table_k));
-}
-
-inline bool sheet_fits_pay(const std::vector<Eigen::Vector3d>& positions)
-{
-  if(positions.size() <= 24)
-    return true;
-  const Neighbor_index index(positions);
-  return sheet_fits_pay(positions, index, CGAL::Nonlocal_smoothing::default_number_of_neighbors(positions.size()));
-}
-
 // Whether the improved variant's fits follow each point's sheet: as `choice` says, or as
 // sheet_fits_pay() finds on the noise balls' `reading` when it says FROM_DATA.
 inline bool sheet_fits_chosen(CGAL::Nonlocal_smoothing::Sheet_following choice, const Noise_ball_scale& reading)

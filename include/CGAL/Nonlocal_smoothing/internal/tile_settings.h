@@ -29,6 +29,7 @@ struct Tile_settings
   bool sheet_fits = true;    // the fits follow each point's sheet (measured once, like K)
   unsigned int wide_k = 0;   // the wide fits' patch size, 0 for none
   double move_fraction = 1.; // the fraction of the smoothed moves applied (measured once, like K)
+  double median_noise_excess = 0.; // the noise balls' reading behind the two choices above, 0 if not read
   double window_radius = 0.; // the measured 99th percentile of the peer window's radius, input units
   double patch_radius = 0.;  // the same for the patch
   double halo = 0.;      // the halo width, in the input's units
