@@ -71,8 +71,8 @@ const po::options_description& all_options()
        "output directory (results.csv, results.md) (default ./benchmark_results)")
       ("seed", po::value<std::string>()->value_name("S"), "base seed of sampling and noise (default 1)")
       ("save-clouds", po::value<std::string>()->value_name("MODEL:LEVEL"),
-       "also write every result of that model and noise level, with its point-to-surface error, to "
-       "OUT/clouds/ (for plot_results.py)")
+       "also write every result of that model and noise level, with its point-to-surface error, and "
+       "the ground truth (MODEL_ground-truth.xyz) to OUT/clouds/ (for plot_results.py, mse10_heights.py)")
       ("check", "re-read the table: finite numbers, noisy input worse than every method")
       ("quick", "--n 3000 --models fandisk_large --noise 0.01 --check, methods_quick.txt unless --methods "
                 "is given (the CI test)")
@@ -430,6 +430,8 @@ int main(int argc, char** argv)
           const double level = o.noise[li];
           const std::vector<Point_3> noisy = noisy_copy(gt, level, o.seed);
           const bool save = !o.save_model.empty() && o.save_model == name && std::abs(level - o.save_noise) < 1e-12;
+          if(save) // the ground truth too, in the same frame and order as the noisy cloud (error 0)
+            save_cloud(o.out + "/clouds/" + name + "_ground-truth.xyz", gt, std::vector<double>(gt.size(), 0.));
           for(const Method& m : methods)
           {
             Row r;
