@@ -32,8 +32,9 @@ struct Iteration_statistics
   double mean_similar_patches = 0;        ///< mean of \f$|T_i|\f$ (the point itself included)
   std::size_t min_similar_patches = 0;    ///< minimum of \f$|T_i|\f$
   std::size_t max_similar_patches = 0;    ///< maximum of \f$|T_i|\f$
-  double mean_displacement = 0;           ///< mean distance a point moved
-  double max_displacement = 0;            ///< largest distance a point moved
+  double mean_displacement = 0;           ///< mean distance a point moved (before the `move_fraction`, which
+                                          ///< `Statistics::mean_displacement` includes)
+  double max_displacement = 0;            ///< largest distance a point moved (before the `move_fraction`)
   std::size_t wide_fits_adopted = 0;      ///< points whose wide fit replaced their own (improved variant,
                                           ///< `wide_fit_size`); 0 where the wide fits did not run
   Stage_times times;
