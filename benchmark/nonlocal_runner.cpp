@@ -80,8 +80,6 @@ Run_output run_nonlocal(const Method& m, std::vector<Point_3>& points)
     p << " window=" << stats.peer_window_size << " sheet_fits=" << (stats.sheet_following_fits ? "yes" : "no");
     if(stats.wide_fit_size != 0)
       p << " wide=" << stats.wide_fit_size;
-    if(stats.move_fraction != 1.)
-      p << " move_fraction=" << stats.move_fraction;
   }
   p << " iters=" << stats.iterations_done;
   if(paper)
@@ -96,6 +94,15 @@ Run_output run_nonlocal(const Method& m, std::vector<Point_3>& points)
   if(!stats.iterations.empty())
     notes << " min " << stats.iterations.front().min_similar_patches << " max "
           << stats.iterations.front().max_similar_patches;
+  // The improved variant's own reading of the run: the noise, its risk estimate of the input's and
+  // the result's mean squared distance from the surface (x1e4, to read against the P2M columns),
+  // and the mean fraction of the moves.
+  if(!paper)
+    notes << "; noise " << stats.noise_sigma << ", estimated MSE x1e4 before "
+          << 1e4 * stats.estimated_error_before * stats.estimated_error_before << " after "
+          << 1e4 * stats.estimated_error_after * stats.estimated_error_after << " (full moves "
+          << 1e4 * stats.estimated_error_full_moves * stats.estimated_error_full_moves << "), mean move fraction "
+          << stats.move_fraction;
   out.notes = notes.str();
   return out;
 }

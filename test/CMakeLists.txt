@@ -31,6 +31,7 @@ nonlocal_add_test(test_ring_count_histogram)
 nonlocal_add_test(test_streaming_median)
 nonlocal_add_test(test_normal_height_update)
 nonlocal_add_test(test_move_damping)
+nonlocal_add_test(test_risk_estimate)
 # The improved variant's scale from the data, its sheet-following fits and their wide fits.
 nonlocal_add_test(test_data_scale)
 nonlocal_add_test(test_sheet_frames)

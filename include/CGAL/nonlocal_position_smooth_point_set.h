@@ -15,6 +15,7 @@
 #include <CGAL/Nonlocal_smoothing/internal/normalized_frame.h>
 #include <CGAL/Nonlocal_smoothing/internal/paper_pipeline.h>
 #include <CGAL/Nonlocal_smoothing/internal/progress.h>
+#include <CGAL/Nonlocal_smoothing/internal/risk_estimate.h>
 #include <CGAL/Nonlocal_smoothing/internal/variant_parameters.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -38,6 +39,33 @@ namespace CGAL {
 /// \cond SKIP_IN_MANUAL
 namespace Nonlocal_smoothing {
 namespace internal {
+
+// The squared moves |d_i|^2 of the distinct positions to their smoothed places, in the normalised
+// frame (the input points are the only copy of the input the run keeps).
+template <typename PointRange, typename PointMap>
+std::vector<float> squared_moves(const PointRange& points, PointMap point_map, const Normalized_frame& frame,
+                                 const Distinct_positions& distinct, const std::vector<Eigen::Vector3d>& smoothed)
+{
+  std::vector<float> squared(smoothed.size(), 0.f);
+  std::size_t i = 0;
+  for(auto it = points.begin(); it != points.end(); ++it, ++i)
+  {
+    const auto& p = get(point_map, *it);
+    const Eigen::Vector3d input =
+      frame.to_normalized(Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
+    squared[distinct[i]] = float((smoothed[distinct[i]] - input).squaredNorm());
+  }
+  return squared;
+}
+
+// The improved variant's reading of its own result (`estimate_risk()`) into `stats`, in the input's units.
+inline void record_risk_estimate(const Risk_estimate& risk, const Normalized_frame& frame, Statistics& stats)
+{
+  stats.noise_sigma = frame.to_input_length(risk.noise_sigma);
+  stats.estimated_error_before = frame.to_input_length(risk.error_before);
+  stats.estimated_error_after = frame.to_input_length(risk.error_after);
+  stats.estimated_error_full_moves = frame.to_input_length(risk.error_full_moves);
+}
 
 // Moves every input point by `fraction` of the way to the smoothed position of its distinct
 // position, back in the input's frame; returns the mean distance moved (measured in the normalised
@@ -399,7 +427,15 @@ nonlocal_position_smooth_point_set(PointRange& points,
     improved.radius = frame.to_normalized_length(radius);
     improved.iterations = iterations;
     stats.peer_window_size = improved.window;
-    done = NL::improved_pipeline<ConcurrencyTag>(positions, improved, progress, frame, stats, std::move(index));
+    // The risk estimate reads the noise on the noise balls (which correct for their own truncation)
+    // and the first iteration's leverages.
+    std::vector<float> leverage;
+    done = NL::improved_pipeline<ConcurrencyTag>(positions, improved, progress, frame, stats, std::move(index),
+                                                 &leverage);
+    if(done)
+      NL::record_risk_estimate(NL::estimate_risk(NL::squared_moves(points, point_map, frame, distinct, positions),
+                                                 leverage, choices.noise_sigma, choices.move_fraction),
+                               frame, stats);
   }
   progress.finish();
 

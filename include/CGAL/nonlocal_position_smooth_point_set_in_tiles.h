@@ -262,6 +262,7 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
   std::vector<Point> smoothed(n);
   std::vector<Point> tile;
   std::size_t done = 0;
+  double sigma_sum = 0., before_sum = 0., after_sum = 0., full_sum = 0.;
   for(std::size_t t = 0; t < tiling.size(); ++t)
   {
     tile.clear();
@@ -280,6 +281,12 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
       stats.interrupted = true;
       return stats;
     }
+    // The tiles' noise readings and risk estimates, weighted by their points (mean squares for the errors).
+    const double w = double(tile.size());
+    sigma_sum += w * ts.noise_sigma;
+    before_sum += w * ts.estimated_error_before * ts.estimated_error_before;
+    after_sum += w * ts.estimated_error_after * ts.estimated_error_after;
+    full_sum += w * ts.estimated_error_full_moves * ts.estimated_error_full_moves;
     std::size_t j = 0;
     i = 0;
     for(const Tiling::Point& p : coords)
@@ -304,6 +311,14 @@ nonlocal_position_smooth_point_set_in_tiles(PointRange& points, std::size_t tile
   }
   stats.iterations_done = settings.iterations;
   stats.mean_displacement = sum_move / double(n);
+  if(done > 0)
+  {
+    const double all = double(done);
+    stats.noise_sigma = sigma_sum / all;
+    stats.estimated_error_before = std::sqrt(before_sum / all);
+    stats.estimated_error_after = std::sqrt(after_sum / all);
+    stats.estimated_error_full_moves = std::sqrt(full_sum / all);
+  }
   return stats;
 }
 

@@ -105,6 +105,18 @@ double seconds_since(std::chrono::steady_clock::time_point t)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// The improved variant's reading of its own result, as both summaries print it: the noise it
+// measured and its estimate of the RMS distance from the surface before and after, from the noisy
+// data alone (Stein's unbiased risk estimate).
+void print_risk_estimate(std::ostream& os, const NL::Statistics& st)
+{
+  if(st.variant != NL::Variant::IMPROVED || !(st.noise_sigma > 0.))
+    return;
+  os << std::defaultfloat << std::setprecision(4) << "  estimated error        noise " << st.noise_sigma
+     << ", RMS distance from the surface " << st.estimated_error_before << " before, "
+     << st.estimated_error_after << " after (input units; estimated from the data, no ground truth)\n";
+}
+
 // The improved variant's neighbourhoods, as both summaries print them.
 void print_improved_parameters(std::ostream& os, const NL::Statistics& st)
 {
@@ -179,6 +191,7 @@ void print_summary(std::ostream& os, const T::Options& o, const NL::Statistics& 
   os << std::defaultfloat << std::setprecision(4) << "\n  mean displacement      " << st.mean_displacement << " (input units; "
      << 100. * st.mean_displacement / st.bounding_box_diagonal << "% of the bounding-box diagonal "
      << st.bounding_box_diagonal << ")\n";
+  print_risk_estimate(os, st);
   os << std::flush;
 }
 
@@ -209,7 +222,9 @@ void print_tiled_summary(std::ostream& os, const T::Options& o, const T::Tiled_r
      << " points, " << st.points_in_halos << " halo points in all\n"
      << std::fixed << std::setprecision(3) << "  time (s)               total " << total_seconds << "\n"
      << std::defaultfloat << std::setprecision(4) << "  mean displacement      " << st.mean_displacement
-     << " (input units)\n" << std::flush;
+     << " (input units)\n";
+  print_risk_estimate(os, st);
+  os << std::flush;
 }
 
 // Clouds larger than memory: PLY to PLY in tiles, streamed.

@@ -51,6 +51,7 @@ struct Tile_outcome
 {
   bool interrupted = false;
   double displacement = 0.;  // summed over the core points
+  CGAL::Nonlocal_smoothing::Statistics stats; // the tile's run
 };
 
 // Step 2 of tile_files.h for tile t: its tile file smoothed with the shared settings, its core
@@ -82,7 +83,8 @@ Tile_outcome smooth_tile_file(const std::string& dir, std::size_t t, const Tile_
   Tile_outcome outcome;
   try
   {
-    outcome.interrupted = smooth(points, tile_options, callback).interrupted;
+    outcome.stats = smooth(points, tile_options, callback);
+    outcome.interrupted = outcome.stats.interrupted;
   }
   catch(const std::invalid_argument& e)
   {
@@ -135,6 +137,7 @@ Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string
   progress.begin("smoothing");
   std::size_t done = 0;
   double displacement = 0.;
+  double sigma_sum = 0., before_sum = 0., after_sum = 0., full_sum = 0.;
   for(std::size_t t = 0; t < plan.tiles(); ++t)
   {
     const std::size_t size = plan.reach[t];
@@ -148,6 +151,12 @@ Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string
       return report;
     }
     displacement += outcome.displacement;
+    // The tiles' readings and risk estimates, weighted by their points (mean squares for the errors).
+    const double w = double(size);
+    sigma_sum += w * outcome.stats.noise_sigma;
+    before_sum += w * outcome.stats.estimated_error_before * outcome.stats.estimated_error_before;
+    after_sum += w * outcome.stats.estimated_error_after * outcome.stats.estimated_error_after;
+    full_sum += w * outcome.stats.estimated_error_full_moves * outcome.stats.estimated_error_full_moves;
     done += size;
   }
   progress.end();
@@ -164,6 +173,14 @@ Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string
   report.stats.sheet_following_fits = plan.settings.sheet_fits;
   report.stats.wide_fit_size = plan.settings.wide_k;
   report.stats.move_fraction = plan.settings.move_fraction;
+  if(done > 0)
+  {
+    const double all = double(done);
+    report.stats.noise_sigma = sigma_sum / all;
+    report.stats.estimated_error_before = std::sqrt(before_sum / all);
+    report.stats.estimated_error_after = std::sqrt(after_sum / all);
+    report.stats.estimated_error_full_moves = std::sqrt(full_sum / all);
+  }
   report.stats.median_noise_excess = plan.settings.median_noise_excess;
   report.stats.iterations_done = plan.settings.iterations;
   report.stats.number_of_tiles = plan.tiles();

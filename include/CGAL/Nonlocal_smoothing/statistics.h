@@ -52,9 +52,18 @@ struct Statistics
   bool sheet_following_fits = false;      ///< the improved variant's fits followed each point's own sheet (`Sheet_following`)
   std::size_t wide_fit_size = 0;          ///< the improved variant's wide patch (`wide_fit_size`), 0 for none
   double move_fraction = 1;               ///< the fraction of its smoothed displacement each point was moved by (`move_fraction`)
+  double noise_sigma = 0;                 ///< the improved variant's reading of the input's noise on its noise balls: the
+                                          ///< standard deviation along the surface normals, in the input's units (0 with the
+                                          ///< paper's variant); it reads high on clouds made mostly of parts thinner than a ball
+  double estimated_error_before = 0;      ///< the input's RMS distance from the surface, as the improved variant estimates it
+                                          ///< (`noise_sigma`)
+  double estimated_error_after = 0;       ///< the result's RMS distance from the surface, by Stein's unbiased risk estimate from
+                                          ///< the noisy data alone (no ground truth; as good as `noise_sigma`: at noise well
+                                          ///< above the point spacing it reads low); 0 with the paper's variant
+  double estimated_error_full_moves = 0;  ///< the same estimate for every point moved the whole way (fraction 1)
   double median_noise_excess = 0;         ///< the improved variant's reading of the cloud: the median noise ball's residual over
                                           ///< the noise (about 1 on smooth single sheets; `sheet_following`, `move_fraction`),
-                                          ///< 0 where it was not read (both choices given, the paper's variant); a run in tiles
+                                          ///< 0 with the paper's variant; a run in tiles
                                           ///< reads it once, on the sample its settings are measured on
   double similarity_threshold = 0;        ///< \f$\theta\f$ actually used, in the normalised frame (0 with the improved variant)
   double bounding_box_diagonal = 0;       ///< length of the input's bounding-box diagonal (the unit of \f$\theta\f$)

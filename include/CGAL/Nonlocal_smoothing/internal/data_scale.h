@@ -287,12 +287,13 @@ struct Move_fraction_rule
 
 // The improved variant's two choices that the noise balls make unless they are given: whether the
 // fits follow the sheets and the fraction of the moves. The balls are read only where one of them is
-// left to the data. `given_fraction`: checked by the caller (check_move_fraction()).
+// left to the data, and the noise they read. `given_fraction`: checked by the caller (check_move_fraction()).
 struct Choices_from_data
 {
   bool sheet_fits = true;
   double move_fraction = 1.;
   double median_excess = 0.; // 0 where the balls were not read
+  double noise_sigma = 0.;   // the noise balls' sigma, 0 where they were not read
 };
 
 inline Choices_from_data choose_from_data(CGAL::Nonlocal_smoothing::Sheet_following sheet_following,
@@ -300,13 +301,13 @@ inline Choices_from_data choose_from_data(CGAL::Nonlocal_smoothing::Sheet_follow
                                           const std::vector<Eigen::Vector3d>& positions, const Neighbor_index& index,
                                           unsigned int table_k)
 {
-  Noise_ball_scale reading;
-  if(sheet_following == CGAL::Nonlocal_smoothing::Sheet_following::FROM_DATA || !given_fraction)
-    reading = read_noise_balls(positions, index, table_k);
+  // Read even where both choices are given: the reading is also the noise of the risk estimate.
+  const Noise_ball_scale reading = read_noise_balls(positions, index, table_k);
   Choices_from_data c;
   c.sheet_fits = sheet_fits_chosen(sheet_following, reading);
   c.move_fraction = given_fraction ? *given_fraction : Move_fraction_rule().fraction(reading);
   c.median_excess = reading.median_excess;
+  c.noise_sigma = reading.sigma;
   return c;
 }
 

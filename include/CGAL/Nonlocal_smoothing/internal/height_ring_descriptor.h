@@ -39,6 +39,12 @@ struct Height_fit
   double radius = 0.;         // largest tangential distance of a patch point from p_i
   std::array<double, 6> coefficients{{0., 0., 0., 0., 0., 0.}}; // the quadric, in (u, v) scaled by inverse_scale
   double inverse_scale = 1.;
+  // The centre's leverage: the derivative of the fitted height a_i with respect to the centre's own
+  // height, w_i [(A^T W A)^-1]_00 for the weighted least squares of the last round (the centre sits
+  // at u = v = 0, where the quadric's row is (1, 0, ..., 0)), the weights held fixed; 0 where the
+  // centre is not in its patch. It is the fit's share of the divergence in Stein's unbiased risk
+  // estimate (`sure_move_fractions.h`); single precision is plenty for it.
+  float leverage = 0.f;
 
   // a_i: the local quadric h(u,v) fitted to the whole patch, at (0,0) (its constant coefficient,
   // not stored twice: 8 bytes per point at the iteration's peak).
@@ -85,6 +91,13 @@ inline Eigen::Matrix<double, 6, 1> plane_coefficients(Eigen::Matrix3d ata, const
   Eigen::Matrix<double, 6, 1> coef = Eigen::Matrix<double, 6, 1>::Zero();
   coef.head<3>() = ata.ldlt().solve(atb);
   return coef;
+}
+
+// [(A^T W A)^-1]_00 of the plane's normal equations `ata`, regularised as plane_coefficients() does.
+inline double plane_intercept_variance(Eigen::Matrix3d ata)
+{
+  ata.diagonal().array() += 1e-14 * (ata.trace() + 1.);
+  return ata.ldlt().solve(Eigen::Vector3d::UnitX())(0);
 }
 
 } // namespace height_fit_detail
@@ -139,6 +152,9 @@ inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const I
   const double inv_tau2 = robust ? 1. / (2. * tau * tau) : 0.;
   const unsigned int rounds = robust ? (std::max)(sheet.rounds, 1u) : 1u;
   double ssr = 0., sw = 0.;
+  // The centre's place in the patch, for its leverage (its weight in the last round).
+  const std::size_t centre_k = std::size_t(std::find(begin, end, centre) - begin);
+  double centre_weight = 0.;
   for(unsigned int round = 0; round < rounds; ++round)
   {
     Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
@@ -157,6 +173,8 @@ inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const I
       atb += (w * uvh[k].z()) * row;
       sum_w += w;
       sum_w2 += w * w;
+      if(k == centre_k)
+        centre_weight = w;
     }
     // The reweighting can leave too few points with weight to determine a quadric (most of the
     // patch far from the current fit): six unknowns fitted to about six points interpolate them and
@@ -166,10 +184,15 @@ inline Height_fit fit_height(const std::vector<Eigen::Vector3d>& points, const I
     if(robust && sum_w * sum_w < sheet.min_effective_points * sum_w2)
     {
       coef = plane_coefficients(ata.topLeftCorner<3, 3>(), atb.head<3>());
+      if(round + 1 == rounds)
+        fit.leverage = float(centre_weight * height_fit_detail::plane_intercept_variance(ata.topLeftCorner<3, 3>()));
       continue;
     }
     ata.diagonal().array() += 1e-14 * (ata.trace() + 1.);
-    coef = ata.ldlt().solve(atb);
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6> > ldlt(ata);
+    coef = ldlt.solve(atb);
+    if(round + 1 == rounds)
+      fit.leverage = float(centre_weight * ldlt.solve(Eigen::Matrix<double, 6, 1>::Unit(0))(0));
   }
   // Residuals summed explicitly: h.h - coef.(A^T h) would cancel catastrophically on exact data.
   for(std::size_t k = 0; k < n; ++k)

@@ -87,7 +87,8 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
                         const Improved_settings& settings,
                         Progress<ConcurrencyTag>& progress, std::vector<Eigen::Vector3d>& updated,
                         std::vector<std::size_t>& peer_count,
-                        CGAL::Nonlocal_smoothing::Iteration_statistics& record)
+                        CGAL::Nonlocal_smoothing::Iteration_statistics& record,
+                        std::vector<float>* leverage = nullptr)
 {
   CGAL::Nonlocal_smoothing::Stage_times& times = record.times;
   const unsigned int k = settings.k;
@@ -197,6 +198,14 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
   else
     progress.skip(n);
 
+  // For the risk estimate of the result (`risk_estimate.h`): the fits' leverages on their centres.
+  if(leverage != nullptr)
+  {
+    leverage->resize(n);
+    for(std::size_t i = 0; i < n; ++i)
+      (*leverage)[i] = fits[i].leverage;
+  }
+
   // The update is given the peers without the own patch, which the NEAREST ablation would need.
   CGAL_precondition(settings.update.peers != Normal_height_peers::NEAREST);
   Normal_height_parameters param = settings.update;
@@ -247,12 +256,14 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
 // The improved filter: `settings.iterations` times `improved_iteration()`. Returns false, with
 // `positions` unspecified, if the callback stopped it; `frame` converts distances to the input's units.
 // `first_index`, if given, is the KD-tree of the input positions (built to measure the defaults):
-// the first iteration reuses it, the others build their own.
+// the first iteration reuses it, the others build their own. `first_leverage`, if given, receives
+// the first iteration's `Height_fit::leverage` of every point, for the risk estimate.
 template <typename ConcurrencyTag>
 bool improved_pipeline(std::vector<Eigen::Vector3d>& positions, const Improved_settings& settings,
                        Progress<ConcurrencyTag>& progress, const Normalized_frame& frame,
                        CGAL::Nonlocal_smoothing::Statistics& stats,
-                       std::unique_ptr<const Neighbor_index> first_index = nullptr)
+                       std::unique_ptr<const Neighbor_index> first_index = nullptr,
+                       std::vector<float>* first_leverage = nullptr)
 {
   std::vector<Eigen::Vector3d> updated;
   std::vector<std::size_t> peer_count;
@@ -264,7 +275,8 @@ bool improved_pipeline(std::vector<Eigen::Vector3d>& positions, const Improved_s
     if(index == nullptr)
       index.reset(new Neighbor_index(positions));
     const double build = watch.lap();
-    if(!improved_iteration<ConcurrencyTag>(positions, index, settings, progress, updated, peer_count, is))
+    if(!improved_iteration<ConcurrencyTag>(positions, index, settings, progress, updated, peer_count, is,
+                                           it == 0 ? first_leverage : nullptr))
       return false;
     index.reset();
     is.times.neighbors += build;
