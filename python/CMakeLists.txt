@@ -20,19 +20,26 @@ pybind11_add_module(nonlocal_smoothing_python MODULE NO_EXTRAS
   src/smooth_sequential.cpp
   src/smooth_parallel.cpp
   src/tiles.cpp
-  # smooth_tiled() reads and writes its files with the tool's code (CGAL's PLY reader and writer).
+  src/command_line_binding.cpp
+  src/tool_smoothing.cpp
+  # smooth_tiled() reads and writes its files with the tool's code (CGAL's PLY reader and writer),
+  # and `python3 -m cgal_nonlocal_smoothing` is the tool's command line, on the module's smoothing.
   ${PROJECT_SOURCE_DIR}/tools/src/point_set_io.cpp
-  ${PROJECT_SOURCE_DIR}/tools/src/tile_files.cpp)
-# The tool's sources, and the header-only part of the support code (optional named parameters).
-target_include_directories(nonlocal_smoothing_python PRIVATE ${PROJECT_SOURCE_DIR}/tools/src
-  ${PROJECT_SOURCE_DIR}/support/include)
+  ${PROJECT_SOURCE_DIR}/tools/src/tile_files.cpp
+  ${PROJECT_SOURCE_DIR}/tools/src/command_line.cpp
+  ${PROJECT_SOURCE_DIR}/tools/src/options.cpp
+  ${PROJECT_SOURCE_DIR}/tools/src/progress.cpp
+  ${PROJECT_SOURCE_DIR}/tools/src/tiled_run.cpp)
+# The tool's sources, and the support code (optional named parameters, the options' parser).
+target_include_directories(nonlocal_smoothing_python PRIVATE ${PROJECT_SOURCE_DIR}/tools/src)
 set_target_properties(nonlocal_smoothing_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${_package_dir})
-target_link_libraries(nonlocal_smoothing_python PRIVATE CGAL_nonlocal_smoothing)
-target_compile_definitions(nonlocal_smoothing_python PRIVATE NONLOCAL_SMOOTHING_VERSION="${PROJECT_VERSION}")
+target_link_libraries(nonlocal_smoothing_python PRIVATE CGAL_nonlocal_smoothing nonlocal_smoothing_options)
+target_compile_definitions(nonlocal_smoothing_python PRIVATE NONLOCAL_SMOOTHING_VERSION="${PROJECT_VERSION}"
+  NONLOCAL_SMOOTH_VERSION="${PROJECT_VERSION}")
 
-set(_python_files __init__.py _core.pyi py.typed tiled.py)
+set(_python_files __init__.py __init__.pyi __main__.py _command_line.py _core.pyi _open3d.py py.typed tiled.py)
 foreach(_file ${_python_files})
   configure_file(cgal_nonlocal_smoothing/${_file} ${_package_dir}/${_file} COPYONLY)
   list(APPEND _installed_files cgal_nonlocal_smoothing/${_file})

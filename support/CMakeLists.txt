@@ -5,10 +5,12 @@ target_include_directories(nonlocal_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(nonlocal_support INTERFACE CGAL_nonlocal_smoothing)
 
 # The command-line options of the algorithm's parameters, shared by the tool and the benchmark
-# programs (smoothing_options.h); only they need Boost.Program_options.
-if(NONLOCAL_BUILD_TOOLS OR NONLOCAL_BUILD_BENCHMARKS)
+# programs (smoothing_options.h) and by the Python module's command line; only they need
+# Boost.Program_options. Position-independent, for the Python module.
+if(NONLOCAL_BUILD_TOOLS OR NONLOCAL_BUILD_BENCHMARKS OR NONLOCAL_BUILD_PYTHON)
   find_package(Boost REQUIRED COMPONENTS program_options)
   add_library(nonlocal_smoothing_options STATIC src/smoothing_options.cpp)
+  set_target_properties(nonlocal_smoothing_options PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(nonlocal_smoothing_options PUBLIC nonlocal_support Boost::program_options)
 endif()
 

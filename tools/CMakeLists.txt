@@ -2,6 +2,7 @@
 
 # Everything but the algorithm call: small and quick to compile, shared with the unit tests.
 add_library(nonlocal_smooth_cli STATIC
+  src/command_line.cpp
   src/options.cpp
   src/point_set_io.cpp
   src/progress.cpp

@@ -5,6 +5,7 @@
 // as the C++ types cannot hold them (a negative K, a wrong string); everything else is the
 // library's check, so that Python reports the library's message.
 
+#include "command_line_binding.h"
 #include "smooth_rows.h"
 #include "tiles.h"
 #include "watched_run.h"
@@ -168,7 +169,8 @@ py::dict to_dict(const Statistics& s)
 py::array checked_copy(const py::object& points)
 {
   if(!py::isinstance<py::array>(points))
-    throw py::type_error("smooth: points must be a numpy.ndarray of shape (N, 3), got " + type_name(points));
+    throw py::type_error("smooth: points must be a numpy.ndarray of shape (N, 3) or an open3d.geometry.PointCloud, got " +
+                         type_name(points));
   const py::array a = py::reinterpret_borrow<py::array>(points);
   const py::dtype dt = a.dtype();
   const char kind = dt.kind();
@@ -358,4 +360,5 @@ PYBIND11_MODULE(_core, m)
         py::arg("threads") = py::none(), py::arg("progress") = py::none(), py::arg("return_statistics") = false,
         NLpy::smooth_doc);
   NLpy::bind_tiles(m);
+  NLpy::bind_command_line(m);
 }

@@ -6,6 +6,7 @@
 
 #include "tiles.h"
 
+#include "smooth.h"
 #include "tile_files.h"
 
 #include <CGAL/nonlocal_position_smooth_point_set_in_tiles.h>
@@ -46,6 +47,12 @@ T::Tile_plan plan_from_dict(const py::dict& d)
   return plan;
 }
 
+#ifdef CGAL_LINKED_WITH_TBB
+typedef CGAL::Parallel_tag Tile_settings_tag;
+#else
+typedef CGAL::Sequential_tag Tile_settings_tag;
+#endif
+
 py::dict plan_tiles(const std::string& input, const std::string& dir, std::size_t tile_points,
                     std::optional<unsigned int> k, std::optional<unsigned int> peer_window,
                     std::optional<unsigned int> wide_fit_size, unsigned int iterations)
@@ -56,12 +63,7 @@ py::dict plan_tiles(const std::string& input, const std::string& dir, std::size_
   {
     py::gil_scoped_release release;
     plan = T::plan_tiles(input, dir, request, [&](const std::vector<Eigen::Vector3d>& core, std::size_t n) {
-#ifdef CGAL_LINKED_WITH_TBB
-      typedef CGAL::Parallel_tag Tag;
-#else
-      typedef CGAL::Sequential_tag Tag;
-#endif
-      return internal::measure_tile_settings<Tag>(core, n, k.value_or(0u), peer_window.value_or(0u), iterations,
+      return internal::measure_tile_settings<Tile_settings_tag>(core, n, k.value_or(0u), peer_window.value_or(0u), iterations,
                                                   Sheet_following::FROM_DATA, 0., wide_fit_size);
     });
   }
@@ -102,3 +104,20 @@ void bind_tiles(py::module_& m)
 } // namespace python
 } // namespace Nonlocal_smoothing
 } // namespace CGAL
+
+namespace nonlocal_smooth_tool {
+
+// The tile settings of the tool's command line in the module (tools/src/smooth.h): here, with the
+// instantiation that _plan_tiles() uses; the tool's options limit its threads.
+Tile_settings tile_settings(const std::vector<Eigen::Vector3d>& core, std::size_t n, const Smoothing_options& options)
+{
+  namespace NL = CGAL::Nonlocal_smoothing;
+  const NL::support::Thread_limit limit(options.sequential ? std::optional<unsigned int>(1u) : options.threads);
+  return NL::internal::measure_tile_settings<NL::python::Tile_settings_tag>(
+    core, n, options.neighbors.value_or(0u), options.peer_window.value_or(0u),
+    options.iterations.value_or(NL::default_number_of_iterations(options.chosen_variant())),
+    options.sheet_following.value_or(NL::Sheet_following::FROM_DATA), options.radius.value_or(0.),
+    options.wide_fit_size, options.move_fraction);
+}
+
+} // namespace nonlocal_smooth_tool

@@ -63,18 +63,18 @@ const po::options_description& all_options()
 
 } // namespace
 
-std::string version_text()
+std::string version_text(const std::string& name)
 {
-  return std::string("nonlocal_smooth ") + NONLOCAL_SMOOTH_VERSION + " (CGAL Non-local Smoothing; CGAL " +
+  return name + " " + NONLOCAL_SMOOTH_VERSION + " (CGAL Non-local Smoothing; CGAL " +
          CGAL_STR(CGAL_VERSION) + ")";
 }
 
-std::string usage_text()
+std::string usage_text(const std::string& program)
 {
   std::ostringstream s;
-  s << R"(Usage: nonlocal_smooth INPUT OUTPUT [options]
-       nonlocal_smooth INPUT --in-place [options]
-
+  s << "Usage: " << program << " INPUT OUTPUT [options]\n"
+    << "       " << program << " INPUT --in-place [options]\n";
+  s << R"(
 Removes noise from a point cloud, keeping sharp features, with
 CGAL::nonlocal_position_smooth_point_set().
 The default, improved, algorithm fits each point's patch of K nearest neighbours

@@ -41,8 +41,10 @@ struct Options
 // Throws Usage_error with a one-line message on any invalid argument.
 Options parse_options(const std::vector<std::string>& args);
 
-std::string usage_text();
-std::string version_text();
+// `program` as the user types it: "nonlocal_smooth", "python3 -m cgal_nonlocal_smoothing".
+std::string usage_text(const std::string& program = "nonlocal_smooth");
+// `name` the program's name ("nonlocal_smooth", "cgal_nonlocal_smoothing").
+std::string version_text(const std::string& name = "nonlocal_smooth");
 
 } // namespace nonlocal_smooth_tool
 

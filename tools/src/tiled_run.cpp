@@ -115,7 +115,7 @@ Tile_outcome smooth_tile_file(const std::string& dir, std::size_t t, const Tile_
 
 Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string& output,
                                      const Smoothing_options& options, const Tile_request& request,
-                                     std::optional<bool> binary_output, Progress_reporter& progress,
+                                     std::optional<bool> binary_output, Progress_display& progress,
                                      const std::function<bool(double)>& callback,
                                      const std::function<bool()>& cancelled)
 {

@@ -33,7 +33,7 @@ struct Tiled_run_report
 // a request that cannot be met.
 Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string& output,
                                      const Smoothing_options& options, const Tile_request& request,
-                                     std::optional<bool> binary_output, Progress_reporter& progress,
+                                     std::optional<bool> binary_output, Progress_display& progress,
                                      const std::function<bool(double)>& callback,
                                      const std::function<bool()>& cancelled);
 
