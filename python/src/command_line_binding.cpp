@@ -103,7 +103,7 @@ public:
   {
     std::lock_guard<std::mutex> lock(m_mutex);
     m_percent = -1;
-    call("begin", py::str(stage));
+    call("begin", stage);
   }
   void update(double fraction) override
   {
@@ -114,12 +114,12 @@ public:
     if(percent <= m_percent)
       return;
     m_percent = percent;
-    call("update", py::float_(fraction));
+    call("update", fraction);
   }
   void end(bool ok) override
   {
     std::lock_guard<std::mutex> lock(m_mutex);
-    call("end", py::bool_(ok));
+    call("end", ok);
   }
   void abandon() override
   {
@@ -128,13 +128,14 @@ public:
   }
 
 private:
+  // C++ arguments, made Python objects here, with the GIL.
   template <typename... Args>
-  void call(const char* method, Args&&... args)
+  void call(const char* method, const Args&... args)
   {
     py::gil_scoped_acquire gil;
     try
     {
-      m_display.attr(method)(std::forward<Args>(args)...);
+      m_display.attr(method)(args...);
     }
     catch(py::error_already_set& e)
     {

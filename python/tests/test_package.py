@@ -15,18 +15,24 @@ from conftest import noisy_cube
 PACKAGE = pathlib.Path(cgal_nonlocal_smoothing.__file__).parent
 
 
-def stub_keywords():
-    tree = ast.parse((PACKAGE / "_core.pyi").read_text())
+def stub_keywords(stub="_core.pyi", count=2):
+    tree = ast.parse((PACKAGE / stub).read_text())
     overloads = [node for node in tree.body if isinstance(node, ast.FunctionDef) and node.name == "smooth"]
-    assert len(overloads) == 2
+    assert len(overloads) == count
     names = [[a.arg for a in o.args.kwonlyargs] for o in overloads]
-    assert names[0] == names[1]
-    assert [a.arg for a in overloads[0].args.args] == ["points"]
+    assert all(n == names[0] for n in names)
+    assert all([a.arg for a in o.args.args] == ["points"] for o in overloads)
     return names[0]
 
 
+def test_package_stub_has_the_array_and_open3d_overloads():
+    assert stub_keywords("__init__.pyi", 4) == stub_keywords()
+    text = (PACKAGE / "__init__.pyi").read_text()
+    assert "points: PointCloud" in text and "-> Tuple[PointCloud, Statistics]" in text
+
+
 def test_stub_and_marker_are_next_to_the_module():
-    assert (PACKAGE / "py.typed").is_file()
+    assert (PACKAGE / "py.typed").is_file() and (PACKAGE / "__main__.py").is_file()
     assert pathlib.Path(_core.__file__).parent == PACKAGE
 
 
@@ -48,3 +54,4 @@ def test_version_and_docstrings():
     assert cgal_nonlocal_smoothing.__version__.count(".") == 2
     assert smooth.__doc__.startswith("smooth(points, *, variant=\"default\"")
     assert "ValueError" in smooth.__doc__ and "Cancelled" in smooth.__doc__
+    assert "open3d.geometry.PointCloud" in smooth.__doc__ and "re-estimated" in smooth.__doc__
