@@ -13,7 +13,8 @@ BUILD=${NONLOCAL_BUILD_DIR:-$ROOT/build}
 JOBS=${JOBS:-2}
 
 PACKAGES=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libtbb-dev libboost-dev libboost-program-options-dev
-          python3 python3-numpy python3-matplotlib python3-dev pybind11-dev python3-pytest python3-distributed)
+          python3 python3-numpy python3-matplotlib python3-dev pybind11-dev python3-pytest python3-distributed
+          python3-setuptools python3-wheel python3-pip python3-venv python3-build python3-open3d python3-tqdm)
 bash "$ROOT/scripts/install_packages.sh" "${PACKAGES[@]}"
 
 cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DNONLOCAL_BUILD_TESTS=ON \
