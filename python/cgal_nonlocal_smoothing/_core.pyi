@@ -40,6 +40,10 @@ class Statistics(TypedDict):
     wide_fit_size: int
     move_fraction: float
     median_noise_excess: float
+    noise_sigma: float
+    estimated_error_before: float
+    estimated_error_after: float
+    estimated_error_full_moves: float
     similarity_threshold: float
     bounding_box_diagonal: float
     iterations_done: int

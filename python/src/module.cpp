@@ -5,6 +5,7 @@
 // as the C++ types cannot hold them (a negative K, a wrong string); everything else is the
 // library's check, so that Python reports the library's message.
 
+#include "command_line_binding.h"
 #include "smooth_rows.h"
 #include "tiles.h"
 #include "watched_run.h"
@@ -157,6 +158,9 @@ py::dict to_dict(const Statistics& s)
                   "number_of_neighbors"_a = s.number_of_neighbors, "peer_window_size"_a = s.peer_window_size,
                   "sheet_following_fits"_a = s.sheet_following_fits, "wide_fit_size"_a = s.wide_fit_size,
                   "move_fraction"_a = s.move_fraction, "median_noise_excess"_a = s.median_noise_excess,
+                  "noise_sigma"_a = s.noise_sigma, "estimated_error_before"_a = s.estimated_error_before,
+                  "estimated_error_after"_a = s.estimated_error_after,
+                  "estimated_error_full_moves"_a = s.estimated_error_full_moves,
                   "similarity_threshold"_a = s.similarity_threshold,
                   "bounding_box_diagonal"_a = s.bounding_box_diagonal, "iterations_done"_a = s.iterations_done,
                   "interrupted"_a = s.interrupted, "mean_displacement"_a = s.mean_displacement,
@@ -168,7 +172,8 @@ py::dict to_dict(const Statistics& s)
 py::array checked_copy(const py::object& points)
 {
   if(!py::isinstance<py::array>(points))
-    throw py::type_error("smooth: points must be a numpy.ndarray of shape (N, 3), got " + type_name(points));
+    throw py::type_error("smooth: points must be a numpy.ndarray of shape (N, 3) or an open3d.geometry.PointCloud, got " +
+                         type_name(points));
   const py::array a = py::reinterpret_borrow<py::array>(points);
   const py::dtype dt = a.dtype();
   const char kind = dt.kind();
@@ -358,4 +363,5 @@ PYBIND11_MODULE(_core, m)
         py::arg("threads") = py::none(), py::arg("progress") = py::none(), py::arg("return_statistics") = false,
         NLpy::smooth_doc);
   NLpy::bind_tiles(m);
+  NLpy::bind_command_line(m);
 }

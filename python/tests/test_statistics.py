@@ -26,6 +26,10 @@ def test_the_default_call_reports_the_library_defaults():
     assert stats["iterations_done"] == 2 and len(stats["iterations"]) == 2
     # The cloud's noise-ball reading; a cube with flat faces and low noise keeps its full moves.
     assert stats["median_noise_excess"] > 0.5
+    # The run's own error estimate: the noise it read is the input's error, and the result's is below.
+    assert stats["noise_sigma"] > 0
+    assert stats["estimated_error_before"] == stats["noise_sigma"]
+    assert 0 <= stats["estimated_error_after"] < stats["estimated_error_before"]
     assert stats["move_fraction"] == 1.0
     assert stats["interrupted"] is False
     assert stats["bounding_box_diagonal"] == pytest.approx(np.linalg.norm(points.max(0) - points.min(0)), rel=1e-12)
