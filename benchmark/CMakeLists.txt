@@ -57,3 +57,6 @@ endif()
 
 # The PUNet protocol of the denoising literature (its own data, tables and quick test).
 add_subdirectory(punet)
+# The scanner-like and the stability benchmarks (README "Scanner-like benchmark", "Stability benchmark").
+add_subdirectory(scanner)
+add_subdirectory(stability)
