@@ -35,10 +35,11 @@ using namespace nonlocal_benchmark;
 namespace {
 
 // The fixed subset (benchmark/README.md, "Scanner-like benchmark"): CGAL's four meshes of the
-// quality benchmark, and eight PUNet training shapes with sharp features (cad, fandisk-like
-// blocks, pulley), smooth ones (bunny, ellipsoid-like vases) and fine detail (chinese_lion).
+// quality benchmark, and eight PUNet training shapes: sharp features (cad, pulley, sharp_sphere),
+// smooth ones (bunny, cup, vaselion), thin parts (dino) and fine detail (julius). Not chinese_lion:
+// it is the dragon of CGAL's ChineseDragon-10kv (the same scan within 0.1%).
 const std::vector<std::string> default_cgal_shapes = {"fandisk_large", "armadillo", "bunny00", "ChineseDragon-10kv"};
-const std::vector<std::string> default_punet_shapes = {"bunny", "cad", "chinese_lion", "cup", "dino", "pulley",
+const std::vector<std::string> default_punet_shapes = {"bunny", "cad", "cup", "dino", "julius", "pulley",
                                                        "sharp_sphere", "vaselion"};
 
 struct Options
@@ -73,7 +74,7 @@ const po::options_description& all_options()
       ("cgal-shapes", po::value<std::string>()->value_name("A,B,..|none"),
        "CGAL meshes (default fandisk_large,armadillo,bunny00,ChineseDragon-10kv)")
       ("punet-shapes", po::value<std::string>()->value_name("A,B,..|none"),
-       "PUNet meshes (default bunny,cad,chinese_lion,cup,dino,pulley,sharp_sphere,vaselion)")
+       "PUNet meshes (default bunny,cad,cup,dino,julius,pulley,sharp_sphere,vaselion)")
       ("levels", po::value<std::string>()->value_name("L1,L2,.."),
        "range-noise sigma at the sensor distance, fraction of the radius (default 0.005,0.01,0.02)")
       ("resolution", po::value<std::string>()->value_name("F"),
