@@ -39,6 +39,8 @@ if(TARGET CGAL::TBB_support)
   target_link_libraries(CGAL_nonlocal_smoothing INTERFACE CGAL::TBB_support)
 endif()
 
+include(cmake/NonlocalPrecompiledHeaders.cmake)
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -47,6 +47,10 @@ target_compile_definitions(nonlocal_tiled_vs_single PRIVATE NONLOCAL_MESH_DIR="$
 add_executable(make_noisy_ply make_noisy_ply.cpp)
 target_link_libraries(make_noisy_ply PRIVATE nonlocal_support)
 
+# Not on nonlocal_benchmark_pcl: PCL's headers and flags.
+nonlocal_use_precompiled_headers(nonlocal_benchmark_runners nonlocal_quality_benchmark nonlocal_speed_benchmark
+                                 nonlocal_tiled_vs_single make_noisy_ply)
+
 if(NONLOCAL_BUILD_TESTS)
   # Quick mode: 3000 points, one model, one noise level; checks the table, finiteness and that the
   # noisy input is worse than every smoother. No timing is checked.

@@ -39,6 +39,9 @@ target_link_libraries(nonlocal_smoothing_python PRIVATE CGAL_nonlocal_smoothing 
 target_compile_definitions(nonlocal_smoothing_python PRIVATE NONLOCAL_SMOOTHING_VERSION="${PROJECT_VERSION}"
   NONLOCAL_SMOOTH_VERSION="${PROJECT_VERSION}")
 
+# Its own precompiled headers: the module is compiled position-independent, with hidden symbols.
+nonlocal_precompile_headers(nonlocal_smoothing_python EXTRA <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h>)
+
 set(_python_files __init__.py __init__.pyi __main__.py _command_line.py _core.pyi _open3d.py py.typed tiled.py)
 foreach(_file ${_python_files})
   configure_file(cgal_nonlocal_smoothing/${_file} ${_package_dir}/${_file} COPYONLY)

@@ -21,14 +21,17 @@ add_executable(nonlocal_smooth
   src/smooth_parallel.cpp
   src/tiled_run.cpp)
 target_link_libraries(nonlocal_smooth PRIVATE nonlocal_smooth_cli CGAL_nonlocal_smoothing nonlocal_support)
+nonlocal_use_precompiled_headers(nonlocal_smooth_cli nonlocal_smooth)
 install(TARGETS nonlocal_smooth RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The main job's helpers (tools/main_job.sh): not installed.
 if(TARGET nonlocal_support)
   add_executable(make_default_input src/make_default_input.cpp)
   target_link_libraries(make_default_input PRIVATE nonlocal_smooth_cli nonlocal_support)
+  nonlocal_use_precompiled_headers(make_default_input)
   add_executable(evaluate_smoothing src/evaluate_smoothing.cpp)
   target_link_libraries(evaluate_smoothing PRIVATE nonlocal_smooth_cli nonlocal_support)
+  nonlocal_use_precompiled_headers(evaluate_smoothing)
 endif()
 
 if(NONLOCAL_BUILD_TESTS)

@@ -10,11 +10,13 @@ target_include_directories(nonlocal_scanner_benchmark PRIVATE ${CMAKE_CURRENT_SO
 target_compile_definitions(nonlocal_scanner_benchmark PRIVATE
   NONLOCAL_MESH_DIR="${NONLOCAL_MESH_DIR}" NONLOCAL_PUNET_DATA_DIR="${NONLOCAL_PUNET_DATA_DIR}"
   NONLOCAL_SCANNER_BENCHMARK_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+nonlocal_use_precompiled_headers(nonlocal_scanner_benchmark)
 
 if(NONLOCAL_BUILD_TESTS)
   add_executable(test_scanner_simulation test_scanner_simulation.cpp)
   target_link_libraries(test_scanner_simulation PRIVATE nonlocal_support)
   target_include_directories(test_scanner_simulation PRIVATE ${PROJECT_SOURCE_DIR}/test) # test_support.h
+  nonlocal_use_precompiled_headers(test_scanner_simulation)
   add_test(NAME benchmark.test_scanner_simulation COMMAND test_scanner_simulation)
   set_tests_properties(benchmark.test_scanner_simulation PROPERTIES TIMEOUT 120 LABELS benchmark)
 
