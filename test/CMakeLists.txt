@@ -4,6 +4,7 @@ function(nonlocal_add_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL_nonlocal_smoothing ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  nonlocal_use_precompiled_headers(${name})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "NONLOCAL_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;NONLOCAL_MESH_DIR=${NONLOCAL_MESH_DIR}")
 endfunction()
@@ -16,7 +17,8 @@ nonlocal_add_test(test_bucket_select)
 nonlocal_add_test(test_nearest_windows)
 nonlocal_add_test(test_similar_patch_search)
 nonlocal_add_test(test_canonical_alignment)
-# The same checks on the portable (non-SIMD) form of the flip screening.
+# The same checks on the portable (non-SIMD) form of the flip screening (not on the precompiled
+# headers: they were compiled with the SIMD forms).
 add_executable(test_canonical_alignment_portable test_canonical_alignment.cpp)
 target_link_libraries(test_canonical_alignment_portable PRIVATE CGAL_nonlocal_smoothing)
 target_include_directories(test_canonical_alignment_portable PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -69,8 +71,17 @@ add_test(NAME install_and_use
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_check/run.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/install_check ${_install_check_python})
 
+# The longest tests start first under ctest -j (COST: their seconds in a Release build); CTest
+# learns the others' times after a first run.
+set_tests_properties(install_and_use PROPERTIES COST 130)
+set_tests_properties(test_hostile_input PROPERTIES COST 125)
+set_tests_properties(test_tiled_smoothing PROPERTIES COST 40)
+set_tests_properties(test_nonlocal_smoothing PROPERTIES COST 27)
+set_tests_properties(test_thin_structures PROPERTIES COST 20)
+
 # Every installed header compiles on its own (CGAL's header-check convention): one translation
-# unit per header, built with the tests, so a missing #include fails the build.
+# unit per header, built with the tests, so a missing #include fails the build (hence no
+# precompiled headers here).
 file(GLOB_RECURSE nonlocal_headers RELATIVE ${PROJECT_SOURCE_DIR}/include
      ${PROJECT_SOURCE_DIR}/include/CGAL/*.h)
 set(nonlocal_header_sources)

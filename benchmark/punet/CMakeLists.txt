@@ -15,11 +15,13 @@ add_executable(nonlocal_punet_benchmark punet_benchmark.cpp)
 target_link_libraries(nonlocal_punet_benchmark PRIVATE nonlocal_benchmark_runners)
 target_compile_definitions(nonlocal_punet_benchmark PRIVATE
   NONLOCAL_PUNET_DATA_DIR="${NONLOCAL_PUNET_DATA_DIR}" NONLOCAL_PUNET_BENCHMARK_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+nonlocal_use_precompiled_headers(nonlocal_punet_benchmark)
 
 if(NONLOCAL_BUILD_TESTS)
   add_executable(test_punet_protocol test_punet_protocol.cpp)
   target_link_libraries(test_punet_protocol PRIVATE nonlocal_support)
   target_include_directories(test_punet_protocol PRIVATE ${PROJECT_SOURCE_DIR}/test) # test_support.h
+  nonlocal_use_precompiled_headers(test_punet_protocol)
   add_test(NAME support.test_punet_protocol COMMAND test_punet_protocol)
   set_tests_properties(support.test_punet_protocol PROPERTIES TIMEOUT 120 LABELS support)
 
@@ -29,5 +31,6 @@ if(NONLOCAL_BUILD_TESTS)
   add_test(NAME benchmark.punet.quick
            COMMAND nonlocal_punet_benchmark --quick --skip-if-no-data
                    --out ${CMAKE_CURRENT_BINARY_DIR}/quick_results)
-  set_tests_properties(benchmark.punet.quick PROPERTIES TIMEOUT 180 LABELS benchmark SKIP_RETURN_CODE 77)
+  set_tests_properties(benchmark.punet.quick PROPERTIES TIMEOUT 180 LABELS benchmark SKIP_RETURN_CODE 77
+                       COST 55)
 endif()

@@ -10,7 +10,7 @@ else()
                     --ignore=${CMAKE_CURRENT_SOURCE_DIR}/test_command_line.py)
 endif()
 add_test(NAME python_module COMMAND ${Python_EXECUTABLE} ${_args})
-set_tests_properties(python_module PROPERTIES ENVIRONMENT "${_env}")
+set_tests_properties(python_module PROPERTIES ENVIRONMENT "${_env}" COST 75)
 
 # The documented example, on the repository's noisy fandisk (matplotlib draws its slab).
 add_test(NAME python_example_smooth_ply
@@ -40,4 +40,8 @@ add_test(NAME python_wheel
 set_tests_properties(python_pip_install python_wheel PROPERTIES ENVIRONMENT "${_packaging_env}" TIMEOUT 1200
                      LABELS python_packaging)
 set_tests_properties(python_pip_install PROPERTIES FIXTURES_SETUP python_package_build)
+# The pip test compiles the extension: the longest test by far. It starts first, with two compile
+# jobs, and holds two of CTest's slots meanwhile (ctest -j2 then runs nothing beside it).
+set_tests_properties(python_pip_install PROPERTIES COST 10000 PROCESSORS 2)
+set_property(TEST python_pip_install APPEND PROPERTY ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2")
 set_tests_properties(python_wheel PROPERTIES FIXTURES_REQUIRED python_package_build)

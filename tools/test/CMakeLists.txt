@@ -22,10 +22,12 @@ target_link_libraries(test_tiled_tool PRIVATE CGAL_nonlocal_smoothing)
 target_include_directories(test_tiled_tool PRIVATE ${PROJECT_SOURCE_DIR}/test)
 add_test(NAME tool_tiled_run COMMAND sh -c
          "rm -rf '${_work}/tiled' && mkdir -p '${_work}/tiled' && exec '$<TARGET_FILE:test_tiled_tool>' '$<TARGET_FILE:nonlocal_smooth>' '${_work}/tiled'")
+set_tests_properties(tool_tiled_run PROPERTIES COST 25) # among the first under ctest -j
 
 # The readers on a few thousand damaged files (tools/test/reader_mutation_test.cpp); the full run
 # with its counts is benchmark/reader_mutation/run.sh.
 add_executable(reader_mutation_test reader_mutation_test.cpp)
 target_link_libraries(reader_mutation_test PRIVATE nonlocal_smooth_cli)
+nonlocal_use_precompiled_headers(test_tool_units test_tiled_tool reader_mutation_test)
 add_test(NAME tool_reader_mutation COMMAND sh -c
          "rm -rf '${_work}/mutation' && exec '$<TARGET_FILE:reader_mutation_test>' '${_work}/mutation' --mutants 400")
