@@ -9,14 +9,24 @@ function(nonlocal_add_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "NONLOCAL_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;NONLOCAL_MESH_DIR=${NONLOCAL_MESH_DIR}")
 endfunction()
 
+# The unit tests, one CTest test each, in one program per group of stages
+# (cmake/NonlocalTestGroups.cmake): `nonlocal_tests_<group> <test>` runs the test <test>.cpp.
+function(nonlocal_add_test_group_here executable)
+  nonlocal_add_test_group(${executable} TESTS ${ARGN})
+  nonlocal_use_precompiled_headers(${executable})
+  set_tests_properties(${ARGN} PROPERTIES ENVIRONMENT "NONLOCAL_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;NONLOCAL_MESH_DIR=${NONLOCAL_MESH_DIR}")
+endfunction()
+
 # Stages of the paper's filter.
-nonlocal_add_test(test_rpca_traits)
-nonlocal_add_test(test_patches)
-nonlocal_add_test(test_compact_patches)
-nonlocal_add_test(test_bucket_select)
-nonlocal_add_test(test_nearest_windows)
-nonlocal_add_test(test_similar_patch_search)
-nonlocal_add_test(test_canonical_alignment)
+nonlocal_add_test_group_here(nonlocal_tests_paper_stages
+  test_rpca_traits
+  test_patches
+  test_compact_patches
+  test_bucket_select
+  test_nearest_windows
+  test_similar_patch_search
+  test_canonical_alignment
+  test_canonical_mean_update)
 # The same checks on the portable (non-SIMD) form of the flip screening (not on the precompiled
 # headers: they were compiled with the SIMD forms).
 add_executable(test_canonical_alignment_portable test_canonical_alignment.cpp)
@@ -24,39 +34,43 @@ target_link_libraries(test_canonical_alignment_portable PRIVATE CGAL_nonlocal_sm
 target_include_directories(test_canonical_alignment_portable PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_canonical_alignment_portable PRIVATE CGAL_NONLOCAL_SMOOTHING_NO_SIMD)
 add_test(NAME test_canonical_alignment_portable COMMAND test_canonical_alignment_portable)
-nonlocal_add_test(test_canonical_mean_update)
-# Stages of the improved (default) variant: oriented frames, height rings, noise level, update.
-nonlocal_add_test(test_oriented_frames)
-nonlocal_add_test(test_height_ring_descriptor)
-nonlocal_add_test(test_normal_noise_estimation)
-nonlocal_add_test(test_ring_count_histogram)
-nonlocal_add_test(test_streaming_median)
-nonlocal_add_test(test_normal_height_update)
-nonlocal_add_test(test_move_damping)
-nonlocal_add_test(test_risk_estimate)
-# The improved variant's scale from the data, its sheet-following fits and their wide fits.
-nonlocal_add_test(test_data_scale)
-nonlocal_add_test(test_sheet_frames)
-nonlocal_add_test(test_wide_fits)
+# Stages of the improved (default) variant: oriented frames, height rings, noise level, update;
+# its scale from the data, its sheet-following fits and their wide fits.
+nonlocal_add_test_group_here(nonlocal_tests_improved_stages
+  test_oriented_frames
+  test_height_ring_descriptor
+  test_normal_noise_estimation
+  test_ring_count_histogram
+  test_streaming_median
+  test_normal_height_update
+  test_move_damping
+  test_risk_estimate
+  test_data_scale
+  test_sheet_frames
+  test_wide_fits)
 # Shared by both pipelines: repeated positions, progress; the improved variant's storage order and
 # the memory it frees.
-nonlocal_add_test(test_normalized_frame)
-nonlocal_add_test(test_distinct_positions)
-nonlocal_add_test(test_hilbert_order)
-nonlocal_add_test(test_progress)
-nonlocal_add_test(test_point_loop)
-nonlocal_add_test(test_freed_memory)
-# The public function.
-nonlocal_add_test(test_named_parameters)
-nonlocal_add_test(test_variant_parameters)
-nonlocal_add_test(test_nonlocal_smoothing)
-nonlocal_add_test(test_tiling)
-nonlocal_add_test(test_tiled_smoothing)
-nonlocal_add_test(test_sequential_equals_parallel)
+nonlocal_add_test_group_here(nonlocal_tests_shared_stages
+  test_normalized_frame
+  test_distinct_positions
+  test_hilbert_order
+  test_progress
+  test_point_loop
+  test_freed_memory)
+# The public function: its parameters, its results, its runs in tiles.
+nonlocal_add_test_group_here(nonlocal_tests_public_function
+  test_named_parameters
+  test_variant_parameters
+  test_nonlocal_smoothing
+  test_tiling
+  test_tiled_smoothing
+  test_sequential_equals_parallel)
+# The public function against the reference implementation, on hostile and thin inputs.
+nonlocal_add_test_group_here(nonlocal_tests_public_inputs
+  test_reference_crosscheck
+  test_hostile_input
+  test_thin_structures)
 set_tests_properties(test_sequential_equals_parallel PROPERTIES SKIP_RETURN_CODE 77)
-nonlocal_add_test(test_reference_crosscheck)
-nonlocal_add_test(test_hostile_input)
-nonlocal_add_test(test_thin_structures)
 if(TARGET nonlocal_support)
   nonlocal_add_test(test_quality_real_data nonlocal_support)
 endif()

@@ -1,9 +1,9 @@
-foreach(_t test_support_metrics test_support_sampling)
-  add_executable(${_t} ${_t}.cpp)
-  target_link_libraries(${_t} PRIVATE nonlocal_support)
-  nonlocal_use_precompiled_headers(${_t})
-  target_include_directories(${_t} PRIVATE ${PROJECT_SOURCE_DIR}/test) # test_support.h: the checks
-  target_compile_definitions(${_t} PRIVATE NONLOCAL_MESH_DIR="${NONLOCAL_MESH_DIR}")
-  add_test(NAME support.${_t} COMMAND ${_t})
-  set_tests_properties(support.${_t} PROPERTIES TIMEOUT 120 LABELS support)
-endforeach()
+# The support code's tests, one program (cmake/NonlocalTestGroups.cmake): CTest test
+# support.<test> runs <test>.cpp.
+nonlocal_add_test_group(nonlocal_tests_support PREFIX support.
+  TESTS test_support_metrics test_support_sampling
+  LIBRARIES nonlocal_support)
+nonlocal_use_precompiled_headers(nonlocal_tests_support)
+target_include_directories(nonlocal_tests_support PRIVATE ${PROJECT_SOURCE_DIR}/test) # test_support.h: the checks
+target_compile_definitions(nonlocal_tests_support PRIVATE NONLOCAL_MESH_DIR="${NONLOCAL_MESH_DIR}")
+set_tests_properties(support.test_support_metrics support.test_support_sampling PROPERTIES TIMEOUT 120 LABELS support)
