@@ -18,7 +18,7 @@ if(NONLOCAL_BUILD_TESTS)
   add_test(NAME benchmark.test_scanner_simulation COMMAND test_scanner_simulation)
   set_tests_properties(benchmark.test_scanner_simulation PROPERTIES TIMEOUT 120 LABELS benchmark)
 
-  # Two shapes (one of CGAL's, one of PUNet's when its data is there) at 1% noise; --check fails on
+  # Three shapes (two of CGAL's, one of PUNet's when its data is there) at 1% noise; --check fails on
   # a non-finite score, a scan off the protocol's size, or a default call
   # that does not improve on the noisy input. Exit code 77 (skip) when no mesh is found.
   add_test(NAME benchmark.scanner.quick

@@ -91,7 +91,7 @@ const po::options_description& all_options()
       ("check", "fail unless every score is finite and the default call improves on the noisy input's "
                 "mean CD and P2M at every level")
       ("skip-if-no-data", "exit with code 77 (a skipped test) when no mesh can be found")
-      ("quick", "--cgal-shapes fandisk_large --punet-shapes cad --levels 0.01 --check, "
+      ("quick", "--cgal-shapes fandisk_large,armadillo --punet-shapes cad --levels 0.01 --check, "
                 "methods_scanner_quick.txt unless --methods is given (the CI test)")
       ("help,h", "this help");
     return d;
@@ -148,7 +148,8 @@ Options parse(int argc, char** argv)
     else if(a == "quick")
     {
       // At its place on the command line: options after it change the quick protocol.
-      o.cgal_shapes = {"fandisk_large"};
+      // Two of CGAL's meshes, which CI has, so that the check does not rest on one shape.
+      o.cgal_shapes = {"fandisk_large", "armadillo"};
       o.punet_shapes = {"cad"};
       o.levels = {0.01};
       o.check = true;
@@ -339,8 +340,8 @@ void write_reports(const Options& o, const std::vector<Method>& methods, const s
   for(const Row& r : rows)
     by_shape[r.level][r.shape][r.method] = &r;
   md << "\n## The default call against the tuned peers and the input\n\n"
-     << "| level | default CD | best peer CD | default P2M | best peer P2M | shapes where default is worse than "
-        "the input (CD, P2M) |\n|---|---|---|---|---|---|\n";
+     << "| level | default CD | best peer CD | default P2M | best peer P2M | shapes where the default call does "
+        "not improve on the input: CD; P2M |\n|---|---|---|---|---|---|\n";
   for(const auto& level : chosen)
   {
     auto ours = level.second.find("default");
@@ -370,10 +371,16 @@ void write_reports(const Options& o, const std::vector<Method>& methods, const s
         continue;
       const Row& d = *shape.second.at("default");
       const Row& n = *shape.second.at("noisy");
-      if(!(d.cd < n.cd))
-        worse_cd += (worse_cd.empty() ? "" : ", ") + shape.first;
-      if(!(d.p2m < n.p2m))
-        worse_p2m += (worse_p2m.empty() ? "" : ", ") + shape.first;
+      // "unchanged" within 1e-4 relative (the call may leave a cloud as it is), else the excess.
+      const auto not_better = [&](double ours, double input, std::string& list) {
+        if(ours < input * (1 - 1e-4))
+          return;
+        list += (list.empty() ? "" : ", ") + shape.first +
+                (ours <= input * (1 + 1e-4) ? std::string(" (unchanged)")
+                                             : " (+" + fixed(100 * (ours / input - 1), 1) + "%)");
+      };
+      not_better(d.cd, n.cd, worse_cd);
+      not_better(d.p2m, n.p2m, worse_p2m);
     }
     md << "| " << percent(level.first) << " | " << fixed(ours->second.cd * 1e4) << " | "
        << (best_cd_peer.empty() ? "-" : fixed(best_cd * 1e4) + " (" + best_cd_peer + ")") << " | "

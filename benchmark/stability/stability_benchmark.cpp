@@ -28,6 +28,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -222,21 +223,30 @@ Change change(const std::vector<Point_3>& a, const std::vector<Point_3>& b, doub
   return c;
 }
 
+// A smoother and, for ours, the discrete choices a run makes from the whole cloud (K, peer window,
+// wide patch): when they are the same for the input and its perturbation, an output change comes
+// from the per-point steps, not from a global switch.
 struct Smoother
 {
   std::string name;
-  std::function<void(std::vector<Point_3>&)> run;
+  std::function<std::string(std::vector<Point_3>&)> run;
 };
 
 std::vector<Smoother> smoothers(const Options& o)
 {
   std::vector<Smoother> s;
   s.push_back({"default", [](std::vector<Point_3>& points) {
-                 CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(points);
+                 const CGAL::Nonlocal_smoothing::Statistics st =
+                   CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(points);
+                 std::ostringstream choices;
+                 choices << "K=" << st.number_of_neighbors << " window=" << st.peer_window_size
+                         << " wide=" << st.wide_fit_size;
+                 return choices.str();
                }});
   for(unsigned int k : o.jet_k)
     s.push_back({"jet K=" + std::to_string(k), [k](std::vector<Point_3>& points) {
                    CGAL::jet_smooth_point_set<CGAL::Parallel_if_available_tag>(points, k);
+                   return std::string();
                  }});
   return s;
 }
@@ -248,7 +258,21 @@ struct Row
   double radius = 1, diagonal = 0, seconds = 0;
   Change repeat, perturbed, rounded;   // output changes: x diagonal, x perturbation, x diagonal
   Change perturbed_input, rounded_input; // the input changes, in the same units
+  std::string choices, perturbed_choices, rounded_choices; // Smoother::run's
 };
+
+// "same", or the choices of the runs that differ from those on the input.
+std::string choices_change(const Row& r)
+{
+  if(r.choices == r.perturbed_choices && r.choices == r.rounded_choices)
+    return r.choices.empty() ? "-" : "same";
+  std::string s = "input " + r.choices;
+  if(r.perturbed_choices != r.choices)
+    s += "; perturbed " + r.perturbed_choices;
+  if(r.rounded_choices != r.choices)
+    s += "; rounded " + r.rounded_choices;
+  return s;
+}
 
 std::string three(const Change& c, int digits)
 {
@@ -270,18 +294,19 @@ std::string three_scientific(const Change& c)
 void write_reports(const Options& o, const std::vector<Row>& rows, const std::string& started, double seconds)
 {
   std::ofstream csv(o.out + "/results.csv");
-  csv << "cloud,points,method,test,unit,input_p50,input_p99,p50,p99,max,fraction_moved,seconds\n";
+  csv << "cloud,points,method,test,unit,input_p50,input_p99,p50,p99,max,fraction_moved,seconds,choices\n";
   csv << std::setprecision(6);
   for(const Row& r : rows)
   {
-    const auto line = [&](const std::string& test, const std::string& unit, const Change& in, const Change& out) {
+    const auto line = [&](const std::string& test, const std::string& unit, const Change& in, const Change& out,
+                          const std::string& choices) {
       csv << r.cloud << "," << r.points << "," << r.method << "," << test << "," << unit << "," << in.p50 << ","
           << in.p99 << "," << out.p50 << "," << out.p99 << "," << out.max << "," << out.moved_fraction << ","
-          << r.seconds << "\n";
+          << r.seconds << "," << csv_field(choices) << "\n";
     };
-    line("repeat", "diagonal", Change(), r.repeat);
-    line("perturbation", "perturbation sigma", r.perturbed_input, r.perturbed);
-    line("rounding", "diagonal", r.rounded_input, r.rounded);
+    line("repeat", "diagonal", Change(), r.repeat, r.choices);
+    line("perturbation", "perturbation sigma", r.perturbed_input, r.perturbed, r.perturbed_choices);
+    line("rounding", "diagonal", r.rounded_input, r.rounded, r.rounded_choices);
   }
 
   std::ofstream md(o.out + "/results.md");
@@ -297,14 +322,17 @@ void write_reports(const Options& o, const std::vector<Row>& rows, const std::st
      << "units of the diagonal for the rounding; \"moved\" is the fraction of the points whose output moved by "
      << "more than " << o.moved << " diagonal. `default` is "
      << "`CGAL::nonlocal_position_smooth_point_set<CGAL::Parallel_if_available_tag>(points)`, `jet K=k` is "
-     << "`CGAL::jet_smooth_point_set<CGAL::Parallel_if_available_tag>(points, k)`.\n\n"
+     << "`CGAL::jet_smooth_point_set<CGAL::Parallel_if_available_tag>(points, k)`. \"Global choices\": "
+     << "whether the default call's discrete choices from the whole cloud (K, peer window, wide patch; its "
+     << "Statistics) were the same on the three inputs.\n\n"
      << "| cloud | points | method | perturbation: p50 / p99 / max (x sigma) | moved | rounding: p50 / p99 / max "
-        "(x diagonal) | moved | repeat: max (x diagonal) | seconds |\n|---|---|---|---|---|---|---|---|---|\n";
+        "(x diagonal) | moved | repeat: max (x diagonal) | global choices | seconds |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   for(const Row& r : rows)
     md << "| " << r.cloud << " | " << r.points << " | " << r.method << " | " << three(r.perturbed, 2) << " | "
        << fixed(100 * r.perturbed.moved_fraction, 2) << "% | " << three_scientific(r.rounded) << " | "
        << fixed(100 * r.rounded.moved_fraction, 2) << "% | " << scientific(r.repeat.max) << " | "
-       << fixed(r.seconds, 2) << " |\n";
+       << choices_change(r) << " | " << fixed(r.seconds, 2) << " |\n";
   md << "\nThe inputs' own changes: perturbation p50 / p99 "
      << (rows.empty() ? "-" : fixed(rows.front().perturbed_input.p50) + " / " + fixed(rows.front().perturbed_input.p99))
      << " sigma; rounding p99 "
@@ -365,11 +393,11 @@ int main(int argc, char** argv)
         std::vector<Point_3> base = cloud.points, again = cloud.points, from_perturbed = perturbed,
                              from_rounded = rounded;
         Timer timer;
-        s.run(base);
+        r.choices = s.run(base);
         r.seconds = timer.seconds();
-        s.run(again);
-        s.run(from_perturbed);
-        s.run(from_rounded);
+        const std::string repeat_choices = s.run(again);
+        r.perturbed_choices = s.run(from_perturbed);
+        r.rounded_choices = s.run(from_rounded);
         r.repeat = change(base, again, diagonal, moved);
         r.perturbed = change(base, from_perturbed, sigma, moved);
         r.rounded = change(base, from_rounded, diagonal, moved);
@@ -381,7 +409,7 @@ int main(int argc, char** argv)
             std::cerr << "check: " << r.cloud << ", " << r.method << ": a non-finite change\n";
             ++failures;
           }
-        if(r.repeat.max != 0)
+        if(r.repeat.max != 0 || repeat_choices != r.choices)
         {
           std::cerr << "check: " << r.cloud << ", " << r.method << ": two runs on the same input differ by "
                     << r.repeat.max << " diagonal\n";
