@@ -265,7 +265,7 @@ void test_protocol_constants()
   NL_CHECK(scan_seed("bunny", 0.01, 1) != scan_seed("bunny", 0.02, 1));
   NL_CHECK(scan_seed("bunny", 0.01, 1) != scan_seed("cad", 0.01, 1));
 
-  // A unit sphere (icosahedron-like mesh would do; an octahedron is enough): every hit within it.
+  // The octahedron inscribed in the unit sphere, scanned with the protocol: every clean hit is on it.
   Surface_mesh octahedron;
   const auto px = octahedron.add_vertex(Point_3(1, 0, 0)), nx = octahedron.add_vertex(Point_3(-1, 0, 0)),
              py = octahedron.add_vertex(Point_3(0, 1, 0)), ny = octahedron.add_vertex(Point_3(0, -1, 0)),
