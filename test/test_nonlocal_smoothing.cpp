@@ -55,6 +55,18 @@ static double max_distance(const std::vector<Point>& a, const std::vector<Point>
   return m;
 }
 
+// A point map that counts its reads.
+struct Counting_map
+{
+  typedef Point key_type;
+  typedef Point value_type;
+  typedef const Point& reference;
+  typedef boost::read_write_property_map_tag category;
+  std::size_t* reads;
+  friend reference get(const Counting_map& m, const Point& p) { ++*m.reads; return p; }
+  friend void put(const Counting_map&, Point& p, const Point& v) { p = v; }
+};
+
 template <typename Params>
 static std::vector<Point> smoothed(std::vector<Point> pts, const Params& np)
 {
@@ -359,6 +371,25 @@ static void bad_input(const NP& base)
     few.insert(few.end(), pts.begin(), pts.begin() + 20);
   try { run(few, base); NL_CHECK(false); }
   catch(const std::invalid_argument& e) { NL_CHECK(std::string(e.what()).find("distinct") != std::string::npos); }
+
+  // A value given wrong is reported before any pass over the points: the point map is not read.
+  {
+    std::size_t reads = 0;
+    std::vector<Point> many = noisy_sphere(5000, 0.02, 9);
+    const Counting_map map{&reads};
+    auto run_mapped = [&](auto np) {
+      CGAL::nonlocal_position_smooth_point_set<CGAL::Sequential_tag>(many, NLP::combine(CGAL::parameters::point_map(map), np));
+    };
+    NL_CHECK_THROWS(run_mapped(NLP::number_of_neighbors(2u)));
+    NL_CHECK_THROWS(run_mapped(CGAL::parameters::number_of_iterations(0u)));
+    NL_CHECK_THROWS(run_mapped(CGAL::parameters::neighbor_radius(std::nan(""))));
+    NL_CHECK_THROWS(run_mapped(NLP::combine(NLP::number_of_neighbors(20u), NLP::peer_window_size(10u))));
+    NL_CHECK_THROWS(run_mapped(NLP::combine(NLP::number_of_neighbors(20u), NLP::wide_fit_size(20u))));
+    NL_CHECK_THROWS(run_mapped(NLP::move_fraction(1.5)));
+    NL_CHECK(reads == 0);
+    // A default K with a window smaller than it can only be found once K is measured: still an error.
+    NL_CHECK_THROWS(run_mapped(NLP::peer_window_size(3u)));
+  }
 
   // A flat cloud (all points in a plane) is a legal, degenerate input: output stays finite and flat.
   std::vector<Point> flat;

@@ -325,6 +325,30 @@ nonlocal_position_smooth_point_set(PointRange& points,
   if(points.begin() == points.end())
     throw std::invalid_argument(who + "empty point range");
 
+  // The values given are checked before any pass over the points.
+  const bool k_given = !parameters::is_default_parameter<NamedParameters, NLnp::number_of_neighbors_t>::value;
+  const bool window_given = !parameters::is_default_parameter<NamedParameters, NLnp::peer_window_size_t>::value;
+  const bool wide_given = !parameters::is_default_parameter<NamedParameters, NLnp::wide_fit_size_t>::value;
+  auto given = [](bool is_given, unsigned int value) {
+    return is_given ? std::optional<unsigned int>(value) : std::optional<unsigned int>();
+  };
+  const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
+                                                         typename Kernel::FT(0)));
+  const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
+                                                   Nonlocal_smoothing::default_number_of_iterations(variant));
+  NL::Paper_settings paper;
+  paper.theta = choose_parameter(get_parameter(np, NLnp::similarity_threshold),
+                                 Nonlocal_smoothing::default_similarity_threshold);
+  paper.scheme = choose_parameter(get_parameter(np, NLnp::iteration_scheme),
+                                  Nonlocal_smoothing::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES);
+  const std::optional<double> given_fraction =
+    choose_parameter(get_parameter(np, NLnp::move_fraction), std::optional<double>());
+  NL::check_move_fraction(given_fraction);
+  NL::check_given_parameter_values(given(k_given, choose_parameter(get_parameter(np, NLnp::number_of_neighbors), 0u)),
+                                   iterations, radius, paper.theta, paper.scheme,
+                                   given(window_given, choose_parameter(get_parameter(np, NLnp::peer_window_size), 0u)),
+                                   given(wide_given, choose_parameter(get_parameter(np, NLnp::wide_fit_size), 0u)));
+
   // Normalised frame, then distinct positions: the pipelines see each position once (the improved
   // variant's in the order in which it visits them).
   NL::Normalized_frame frame(points.begin(), points.end(), point_map);
@@ -338,12 +362,14 @@ nonlocal_position_smooth_point_set(PointRange& points,
   // must have more points than that table's K either way.
   // The improved variant's fits follow each point's sheet unless the noise is well above the
   // spacing (or as given).
-  const bool k_given = !parameters::is_default_parameter<NamedParameters, NLnp::number_of_neighbors_t>::value;
   const Nonlocal_smoothing::Sheet_following sheet_following =
     choose_parameter(get_parameter(np, NLnp::sheet_following), Nonlocal_smoothing::Sheet_following::FROM_DATA);
-  const std::optional<double> given_fraction =
-    choose_parameter(get_parameter(np, NLnp::move_fraction), std::optional<double>());
-  NL::check_move_fraction(given_fraction);
+  // A given K needs more distinct points than itself, the default at least the paper's table's.
+  const unsigned int minimum_k = k_given ? choose_parameter(get_parameter(np, NLnp::number_of_neighbors), 0u)
+                                         : Nonlocal_smoothing::default_number_of_neighbors(n);
+  if(n <= minimum_k)
+    throw std::invalid_argument(who + "need more than number_of_neighbors = " + std::to_string(minimum_k) +
+                                " distinct points, got " + std::to_string(n));
   // One KD-tree of the input serves those measures and the improved variant's first iteration.
   std::unique_ptr<const NL::Neighbor_index> index;
   // The improved variant shortens every move on clouds made mostly of parts thinner than its patches.
@@ -357,18 +383,8 @@ nonlocal_position_smooth_point_set(PointRange& points,
   const bool sheet_fits = variant == Variant::IMPROVED && choices.sheet_fits;
   const unsigned int k = k_given ? choose_parameter(get_parameter(np, NLnp::number_of_neighbors), 0u)
                                  : NL::default_patch_size<ConcurrencyTag>(variant, sheet_fits, positions, index.get());
-  const unsigned int minimum_k = k_given ? k : Nonlocal_smoothing::default_number_of_neighbors(n);
-  const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
-                                                         typename Kernel::FT(0)));
-  const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
-                                                   Nonlocal_smoothing::default_number_of_iterations(variant));
   const std::function<bool(double)> callback = choose_parameter(get_parameter(np, internal_np::callback),
                                                                 std::function<bool(double)>());
-  NL::Paper_settings paper;
-  paper.theta = choose_parameter(get_parameter(np, NLnp::similarity_threshold),
-                                 Nonlocal_smoothing::default_similarity_threshold);
-  paper.scheme = choose_parameter(get_parameter(np, NLnp::iteration_scheme),
-                                  Nonlocal_smoothing::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES);
   // A cap of at least the number of points keeps every patch within theta, like no cap.
   paper.cap = choose_parameter(get_parameter(np, NLnp::maximum_similar_patches), std::size_t(0));
   if(paper.cap >= n)
@@ -382,7 +398,6 @@ nonlocal_position_smooth_point_set(PointRange& points,
                                      Nonlocal_smoothing::default_peer_window_size(k));
 
   // The wide fits: by default for small k-nearest patches with the sheet fits (`Wide_fit_rule`).
-  const bool wide_given = !parameters::is_default_parameter<NamedParameters, NLnp::wide_fit_size_t>::value;
   const unsigned int wide_k =
     wide_given ? choose_parameter(get_parameter(np, NLnp::wide_fit_size), 0u)
                : (sheet_fits && radius == 0. ? NL::Wide_fit_rule().wide_size(k, std::size_t(n)) : 0u);

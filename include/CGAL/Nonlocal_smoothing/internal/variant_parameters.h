@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -91,6 +92,22 @@ inline void check_parameter_values(unsigned int k, unsigned int minimum_k, std::
                                 " distinct points, got " + std::to_string(n));
   if(wide_k != 0 && radius > 0.)
     throw std::invalid_argument(who + "wide_fit_size applies to k-nearest patches: it cannot be combined with neighbor_radius");
+}
+
+// The values the caller gave (empty: the default, chosen later, possibly from the data), checked
+// before any pass over the points, so that a mistake is reported at once whatever the size of the
+// cloud; check_parameter_values() checks them again with the defaults and the number of points.
+inline void check_given_parameter_values(std::optional<unsigned int> k, unsigned int iterations, double radius,
+                                         double theta, CGAL::Nonlocal_smoothing::Iteration_scheme scheme,
+                                         std::optional<unsigned int> window, std::optional<unsigned int> wide_k)
+{
+  // Without K, the checks that compare with it wait: 3, the smallest K accepted, and a wide patch
+  // just above it stand in. The number of points is not known yet: none is too many or too few.
+  const unsigned int known_k = k ? *k : 3u;
+  const std::size_t any_n = (std::numeric_limits<std::size_t>::max)();
+  const unsigned int known_wide = !wide_k || *wide_k == 0 ? 0u : (k ? *wide_k : known_k + 1);
+  check_parameter_values(known_k, 0u, any_n, any_n, iterations, radius, theta, scheme,
+                         window && k ? *window : known_k, known_wide);
 }
 
 // A given move fraction (an empty one is chosen from the data) must lie in (0, 1]: the result is the
