@@ -14,6 +14,11 @@ option(NONLOCAL_BUILD_TOOLS "Build the nonlocal_smooth command-line tool" ON)
 option(NONLOCAL_BUILD_PYTHON "Build the Python module cgal_nonlocal_smoothing (pybind11, NumPy)" OFF)
 option(NONLOCAL_BUILD_DEMO_PLUGIN "Build the CGAL Polyhedron demo plugin (builds the demo core, ~5 min)" OFF)
 
+# CGAL 5.5 includes Boost headers that Boost 1.81 deprecated (e.g. boost/function_output_iterator.hpp):
+# each translation unit would print their "This header is deprecated" pragma messages. Silenced for
+# this project's targets only; the exported target leaves its users' Boost settings alone.
+add_compile_definitions(BOOST_ALLOW_DEPRECATED_HEADERS)
+
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)
