@@ -1,10 +1,25 @@
 # Documented examples (doc/ refers to them).
+if(NONLOCAL_BUILD_TESTS)
+  # Checks what each example wrote: its points, smoothed, in their order (check_example_output.cpp).
+  add_executable(check_example_output test/check_example_output.cpp)
+  target_link_libraries(check_example_output PRIVATE CGAL_nonlocal_smoothing)
+  nonlocal_use_precompiled_headers(check_example_output)
+endif()
+
+set(_input ${CMAKE_CURRENT_SOURCE_DIR}/data/noisy_fandisk_3k.ply)
 foreach(example nonlocal_smooth_point_set_3_ply nonlocal_smooth_vector_with_callback)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE CGAL_nonlocal_smoothing)
   nonlocal_use_precompiled_headers(${example})
   if(NONLOCAL_BUILD_TESTS)
-    add_test(NAME example_${example} COMMAND ${example} ${CMAKE_CURRENT_SOURCE_DIR}/data/noisy_fandisk_3k.ply
-             ${CMAKE_CURRENT_BINARY_DIR}/${example}_out.ply)
+    set(_output ${CMAKE_CURRENT_BINARY_DIR}/${example}_out.ply)
+    add_test(NAME example_${example} COMMAND ${example} ${_input} ${_output})
+    set(_check_options)
+    if(example STREQUAL nonlocal_smooth_point_set_3_ply) # keeps every property of its input
+      set(_check_options --same-labels)
+    endif()
+    add_test(NAME example_${example}_result COMMAND check_example_output ${_input} ${_output} ${_check_options})
+    set_tests_properties(example_${example} PROPERTIES FIXTURES_SETUP example_${example}_output)
+    set_tests_properties(example_${example}_result PROPERTIES FIXTURES_REQUIRED example_${example}_output)
   endif()
 endforeach()
