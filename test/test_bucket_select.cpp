@@ -1,7 +1,7 @@
 // The selection under the block search (`bucket_select`): the value of every rank equals the one
 // std::nth_element finds, on even and clustered values, with many ties, all values equal, values on
 // the range's ends, small inputs (ranked directly) and an empty range (lo == hi). Hand case.
-#include <CGAL/Nonlocal_smoothing/internal/bucket_select.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/bucket_select.h>
 #include "test_support.h"
 
 #include <algorithm>

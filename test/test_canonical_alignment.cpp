@@ -3,8 +3,8 @@
 // are aligned back onto each other; degenerate patches give finite frames; the float screening of
 // best_flip stays within its error bound and picks the double test's flip; its AVX2 form (run where
 // the processor has AVX2) computes the same sigma and makes the same decisions.
-#include <CGAL/Nonlocal_smoothing/internal/canonical_alignment.h>
-#include <CGAL/Nonlocal_smoothing/internal/flip_screening_avx2.h>
+#include <CGAL/Nonlocal_smoothing/internal/paper/canonical_alignment.h>
+#include <CGAL/Nonlocal_smoothing/internal/paper/flip_screening_avx2.h>
 #include "test_support.h"
 
 #include <Eigen/Geometry>

@@ -1,6 +1,6 @@
 // Stage 5: the paper's position update p_new = mean_i + F_i^T mean_j S_fj F_j (p_j - mean_j),
 // checked on hand-computable cases.
-#include <CGAL/Nonlocal_smoothing/internal/canonical_mean_update.h>
+#include <CGAL/Nonlocal_smoothing/internal/paper/canonical_mean_update.h>
 #include "test_support.h"
 
 #include <Eigen/Geometry>

@@ -5,7 +5,7 @@
 // curve (stored in the overflow, whose coding is checked by hand first) and on small clouds where
 // none do; sequential and parallel encodings agree. The loop of the last stage that reads the rows
 // frees them block by block.
-#include <CGAL/Nonlocal_smoothing/internal/compact_patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/compact_patches.h>
 #include "random_clouds.h"
 #include "test_support.h"
 

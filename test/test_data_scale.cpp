@@ -4,7 +4,7 @@
 // noise balls measure it up to 3 spacings, and tell a cloud made mostly of a thin part from a single
 // sheet, at high noise (the sheet fits kept) and at low noise (the moves shortened); the rule for K
 // is monotone in the ratio and clamped; the fraction of the moves follows its formula.
-#include <CGAL/Nonlocal_smoothing/internal/data_scale.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/data_scale.h>
 
 #include "test_support.h"
 

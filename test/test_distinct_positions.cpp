@@ -1,5 +1,5 @@
 // Repeated positions: hand-checked groups, first-occurrence order, and the identity without repeats.
-#include <CGAL/Nonlocal_smoothing/internal/distinct_positions.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/distinct_positions.h>
 #include "test_support.h"
 
 #include <random>

@@ -2,7 +2,7 @@
 // (below the mmap threshold, after the threshold was raised by a large freed block) leave the
 // process's resident set; memory still in use stays intact. Elsewhere, and under AddressSanitizer
 // (whose allocator is not glibc's), only that the call is harmless is checked.
-#include <CGAL/Nonlocal_smoothing/internal/freed_memory.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/freed_memory.h>
 #include "test_support.h"
 
 #include <cstdlib>

@@ -2,7 +2,7 @@
 // a hand-built ring gives known ring means and harmonics, the descriptor does not depend on the
 // tangent axes' rotation about the normal and changes sign with the shape (convex vs concave); the
 // loop that frees the patch rows as it goes gives the plain loop's descriptors.
-#include <CGAL/Nonlocal_smoothing/internal/height_ring_descriptor.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/height_ring_descriptor.h>
 
 #include "random_clouds.h"
 #include "test_support.h"

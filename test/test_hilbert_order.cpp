@@ -1,6 +1,6 @@
 // The Hilbert order of the improved variant's points: a walk along the cube's edges on its eight
 // corners, a short path through a random cloud, and the stored order with the input map following it.
-#include <CGAL/Nonlocal_smoothing/internal/hilbert_order.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/hilbert_order.h>
 #include "random_clouds.h"
 #include "test_support.h"
 

@@ -1,7 +1,7 @@
 // The damping of the moves: the fraction by hand, the stage against a brute-force nearest-neighbour
 // reference, moves of the noise's size untouched, fewer points than neighbours, sequential equal
 // to parallel, and a stop from the progress.
-#include <CGAL/Nonlocal_smoothing/internal/move_damping.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/move_damping.h>
 
 #include "random_clouds.h"
 #include "test_support.h"

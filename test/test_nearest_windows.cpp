@@ -5,8 +5,8 @@
 // points are visited (blocks entered in the middle, backwards, two objects interleaved), so
 // sequential and parallel runs agree; the search gives the k - 1 nearest other points with any
 // block size, and their squared distances. Hand case: a line of points at unequal gaps.
-#include <CGAL/Nonlocal_smoothing/internal/compact_patches.h>
-#include <CGAL/Nonlocal_smoothing/internal/nearest_windows.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/compact_patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/nearest_windows.h>
 #include "test_support.h"
 
 #include <algorithm>

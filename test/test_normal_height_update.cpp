@@ -2,7 +2,7 @@
 // points on an exact quadric do not move, flipping a normal does not change the result, the own
 // patch is excluded from the peers, the shrinkage drops insignificant corrections, the sheet
 // weights discount peers off the point's fitted sheet, and the weights of sheet-following fits.
-#include <CGAL/Nonlocal_smoothing/internal/normal_height_update.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/normal_height_update.h>
 
 #include "test_support.h"
 

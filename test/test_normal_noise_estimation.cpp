@@ -1,9 +1,9 @@
 // Noise level from quadric residuals: a noisy sampled sphere gives back the noise's standard
 // deviation; a noise-free one gives ~0; the lower decile reads the median of single-sheet fits
 // among fits across walls; descriptor normalisation divides by sigma / sqrt(count).
-#include <CGAL/Nonlocal_smoothing/internal/normal_noise_estimation.h>
-#include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
-#include <CGAL/Nonlocal_smoothing/internal/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/normal_noise_estimation.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/oriented_frames.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/patches.h>
 
 #include "test_support.h"
 

@@ -4,7 +4,7 @@
 // formulas (squared extents, (p - c) / diagonal) overflow to NaN or report such clouds as "all points
 // identical"; the frame must give every finite cloud its normalised positions, with the same bits as
 // the direct formulas wherever those are exact enough not to overflow or underflow.
-#include <CGAL/Nonlocal_smoothing/internal/normalized_frame.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/normalized_frame.h>
 #include "test_support.h"
 
 #include <CGAL/property_map.h>

@@ -1,7 +1,7 @@
 // PCA frames and their MST orientation: a plane's frame, a right-handed basis, and spheres whose
 // normals are randomly flipped come out all pointing outwards (one component per sphere).
-#include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
-#include <CGAL/Nonlocal_smoothing/internal/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/oriented_frames.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/patches.h>
 
 #include "test_support.h"
 

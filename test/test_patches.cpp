@@ -3,7 +3,7 @@
 // paper's variant) hold the same points; the radius variant keeps to its ball; the leading
 // points of a wider patch are the narrower patch. Distinct but degenerate clouds of 200k points
 // (a grid, a line, a line through every binade) keep the KD-tree shallow enough for a small stack.
-#include <CGAL/Nonlocal_smoothing/internal/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/patches.h>
 #include "random_clouds.h"
 #include "test_support.h"
 

@@ -1,7 +1,7 @@
 // The point loop of every stage: each index visited once, in the given visit order or by index,
 // and a stop that ends the stage at the point whose advance() refused (sequential) or at the next
 // point of every parallel block.
-#include <CGAL/Nonlocal_smoothing/internal/point_loop.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/point_loop.h>
 #include "test_support.h"
 
 #include <algorithm>

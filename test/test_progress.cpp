@@ -1,6 +1,6 @@
 // Progress reporting: counts, the stop flag, a callback that outlives the pack it came from, and an
 // exception that unwinds while the progress thread of Parallel_tag runs.
-#include <CGAL/Nonlocal_smoothing/internal/progress.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/progress.h>
 #include "test_support.h"
 
 #include <array>

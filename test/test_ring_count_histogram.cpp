@@ -1,8 +1,8 @@
 // The descriptors' ring counts as a histogram (`Ring_count_histogram`): every ring's median is the
 // count `median_of()` finds among the counts themselves, for odd and even numbers of patches, with
 // counts at 0 and at the maximum, added from two threads at once; no patch: 0. Hand case.
-#include <CGAL/Nonlocal_smoothing/internal/normal_noise_estimation.h>
-#include <CGAL/Nonlocal_smoothing/internal/ring_count_histogram.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/normal_noise_estimation.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/ring_count_histogram.h>
 #include "test_support.h"
 
 #include <random>

@@ -8,8 +8,8 @@
 //    true distances from the sphere.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/nonlocal_position_smooth_point_set.h>
-#include <CGAL/Nonlocal_smoothing/internal/height_ring_descriptor.h>
-#include <CGAL/Nonlocal_smoothing/internal/risk_estimate.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/height_fits.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/risk_estimate.h>
 
 #include "test_support.h"
 

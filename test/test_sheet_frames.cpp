@@ -1,9 +1,9 @@
-// Sheet-following fits (Sheet_weights in height_ring_descriptor.h, sheet_frames.h) on
+// Sheet-following fits (Sheet_weights in height_fits.h, sheet_frames.h) on
 // hand-computable patches: two exact parallel planes, the centre on one of them: the plain fit
 // lands between them, the sheet fit on the centre's plane; a frame tilted against an exact plane
 // is turned to it by tilt_frame(); patch rows sorted by distance against brute force; the
 // small-patch noise estimate's median correction.
-#include <CGAL/Nonlocal_smoothing/internal/sheet_frames.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/sheet_frames.h>
 
 #include "test_support.h"
 

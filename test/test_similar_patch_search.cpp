@@ -5,7 +5,7 @@
 // NONLOCAL_SANITIZER_RUN set (the sanitizer job), 50k copies instead of 200k, on the 1 MB stack
 // the search runs on. Queries in any order, with one scratch buffer shared by two searches, return
 // the same positions; descriptors spread far apart, non-finite ones and the strict threshold too.
-#include <CGAL/Nonlocal_smoothing/internal/similar_patch_search.h>
+#include <CGAL/Nonlocal_smoothing/internal/paper/similar_patch_search.h>
 #include "test_support.h"
 
 #include <algorithm>

@@ -2,8 +2,8 @@
 // both signs, on many ties, on values that share their high bits (near 1, differing in the last
 // bits), with zeros, subnormals and infinities, on one and two values; `streaming_median()` is
 // `median_of()`. Hand case.
-#include <CGAL/Nonlocal_smoothing/internal/normal_noise_estimation.h>
-#include <CGAL/Nonlocal_smoothing/internal/streaming_median.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/normal_noise_estimation.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/streaming_median.h>
 #include "test_support.h"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // The value checks of the public function: each bad value gives its own message, and a point count
 // beyond what the 32-bit point indices address is refused (checked with a small stand-in limit:
 // 2^32 points cannot be allocated in a test).
-#include <CGAL/Nonlocal_smoothing/internal/variant_parameters.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/variant_parameters.h>
 #include "test_support.h"
 
 #include <limits>

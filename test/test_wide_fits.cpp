@@ -2,7 +2,7 @@
 // tolerance by hand; the agreement test on hand-made fits (either orientation of the wide frame);
 // the tolerance's standard deviation against the spread measured on a noisy plane; and the stage
 // on a noisy plane against a brute-force decision, with its own small fits and with biased ones.
-#include <CGAL/Nonlocal_smoothing/internal/wide_fits.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/wide_fits.h>
 
 #include "test_support.h"
 

@@ -4,7 +4,7 @@
 #ifndef CGAL_EIGEN_RPCA_TRAITS_H
 #define CGAL_EIGEN_RPCA_TRAITS_H
 
-#include <CGAL/Nonlocal_smoothing/internal/gram_matrix.h>
+#include <CGAL/Nonlocal_smoothing/internal/paper/gram_matrix.h>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>

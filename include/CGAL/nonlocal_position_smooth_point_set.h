@@ -9,14 +9,15 @@
 #include <CGAL/Eigen_rpca_traits.h>
 #include <CGAL/Nonlocal_smoothing/parameters.h>
 #include <CGAL/Nonlocal_smoothing/statistics.h>
-#include <CGAL/Nonlocal_smoothing/internal/distinct_positions.h>
-#include <CGAL/Nonlocal_smoothing/internal/hilbert_order.h>
-#include <CGAL/Nonlocal_smoothing/internal/improved_pipeline.h>
-#include <CGAL/Nonlocal_smoothing/internal/normalized_frame.h>
-#include <CGAL/Nonlocal_smoothing/internal/paper_pipeline.h>
-#include <CGAL/Nonlocal_smoothing/internal/progress.h>
-#include <CGAL/Nonlocal_smoothing/internal/risk_estimate.h>
-#include <CGAL/Nonlocal_smoothing/internal/variant_parameters.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/distinct_positions.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/hilbert_order.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/default_settings.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/improved_pipeline.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/normalized_frame.h>
+#include <CGAL/Nonlocal_smoothing/internal/paper/paper_pipeline.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/progress.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/risk_estimate.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/variant_parameters.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
@@ -40,22 +41,15 @@ namespace CGAL {
 namespace Nonlocal_smoothing {
 namespace internal {
 
-// The squared moves |d_i|^2 of the distinct positions to their smoothed places, in the normalised
-// frame (the input points are the only copy of the input the run keeps).
-template <typename PointRange, typename PointMap>
-std::vector<float> squared_moves(const PointRange& points, PointMap point_map, const Normalized_frame& frame,
-                                 const Distinct_positions& distinct, const std::vector<Eigen::Vector3d>& smoothed)
+// The improved variant's choices into `stats`.
+inline void record_improved_choices(const Improved_choice& choice, Statistics& stats)
 {
-  std::vector<float> squared(smoothed.size(), 0.f);
-  std::size_t i = 0;
-  for(auto it = points.begin(); it != points.end(); ++it, ++i)
-  {
-    const auto& p = get(point_map, *it);
-    const Eigen::Vector3d input =
-      frame.to_normalized(Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
-    squared[distinct[i]] = float((smoothed[distinct[i]] - input).squaredNorm());
-  }
-  return squared;
+  stats.number_of_neighbors = choice.settings.k;
+  stats.peer_window_size = choice.settings.window;
+  stats.wide_fit_size = choice.settings.wide_k;
+  stats.sheet_following_fits = choice.readings.sheet_fits;
+  stats.move_fraction = choice.readings.move_fraction;
+  stats.median_noise_excess = choice.readings.median_excess;
 }
 
 // The improved variant's reading of its own result (`estimate_risk()`) into `stats`, in the input's units.
@@ -70,12 +64,15 @@ inline void record_risk_estimate(const Risk_estimate& risk, const Normalized_fra
 // Moves every input point by `fraction` of the way to the smoothed position of its distinct
 // position, back in the input's frame; returns the mean distance moved (measured in the normalised
 // frame, so that it does not overflow for huge coordinates). The input points are the only copy of
-// the input the run keeps, so the fraction is applied here.
+// the input the run keeps, so the fraction is applied here, and `squared_moves` (if not null) gets
+// the squared full moves |d_i|^2 of the distinct positions, in the normalised frame.
 template <typename PointRange, typename PointMap>
 double write_positions(PointRange& points, PointMap point_map, const Normalized_frame& frame,
                        const Distinct_positions& distinct, const std::vector<Eigen::Vector3d>& smoothed,
-                       double fraction = 1.)
+                       double fraction = 1., std::vector<float>* squared_moves = nullptr)
 {
+  if(squared_moves != nullptr)
+    squared_moves->assign(smoothed.size(), 0.f);
   typedef typename boost::property_traits<PointMap>::value_type Point;
   double sum_move = 0.;
   std::size_t i = 0;
@@ -84,6 +81,8 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
     const auto& before = get(point_map, *it);
     const Eigen::Vector3d q(CGAL::to_double(before.x()), CGAL::to_double(before.y()), CGAL::to_double(before.z()));
     const Eigen::Vector3d input = frame.to_normalized(q);
+    if(squared_moves != nullptr)
+      (*squared_moves)[distinct[i]] = float((smoothed[distinct[i]] - input).squaredNorm());
     const Eigen::Vector3d moved = fraction == 1. ? smoothed[distinct[i]]
                                                  : Eigen::Vector3d(input + fraction * (smoothed[distinct[i]] - input));
     sum_move += (moved - input).norm();
@@ -221,9 +220,8 @@ double write_positions(PointRange& points, PointMap point_map, const Normalized_
                          reports the value used, `Iteration_statistics::wide_fits_adopted` how many points took
                          their wide fit)}
        \cgalParamExtra{`0` or larger than \f$K\f$, and the range must hold more distinct points; not with
-                       `neighbor_radius`. Where they run the wide fits add no memory and about 70% to the time
-                       of a call (200,000 points at \f$K = 12\f$: 10 s instead of 6 s on 2 cores; 50,000
-                       points at \f$K = 46\f$-\f$50\f$: 3.0-3.8 s instead of 1.8-1.9 s).}
+                       `neighbor_radius`. The wide fits add no memory; each costs a second fit and a search of
+                       its nearest points, about two thirds of a call's time again.}
      \cgalParamNEnd
      \cgalParamNBegin{move_fraction}
        \cgalParamDescription{improved variant only: the fraction of its smoothed displacement by which every point is
@@ -318,141 +316,88 @@ nonlocal_position_smooth_point_set(PointRange& points,
   typedef typename internal_np::Lookup_named_param_def<NLnp::rpca_traits_t, NamedParameters,
                                                        Eigen_rpca_traits>::type Rpca;
 
-  const std::string who = "nonlocal_position_smooth_point_set: ";
+  // The parameters, in one block; the values given are checked before any pass over the points.
   const Variant variant = choose_parameter(get_parameter(np, NLnp::variant), Nonlocal_smoothing::default_variant);
   NL::reject_parameters_of_other_variant<NamedParameters>(variant);
   const PointMap point_map = NP_helper::get_point_map(points, np);
   if(points.begin() == points.end())
-    throw std::invalid_argument(who + "empty point range");
-
-  // The values given are checked before any pass over the points.
-  const bool k_given = !parameters::is_default_parameter<NamedParameters, NLnp::number_of_neighbors_t>::value;
-  const bool window_given = !parameters::is_default_parameter<NamedParameters, NLnp::peer_window_size_t>::value;
-  const bool wide_given = !parameters::is_default_parameter<NamedParameters, NLnp::wide_fit_size_t>::value;
-  auto given = [](bool is_given, unsigned int value) {
-    return is_given ? std::optional<unsigned int>(value) : std::optional<unsigned int>();
-  };
-  const double radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
-                                                         typename Kernel::FT(0)));
-  const unsigned int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
-                                                   Nonlocal_smoothing::default_number_of_iterations(variant));
+    throw std::invalid_argument("nonlocal_position_smooth_point_set: empty point range");
+  NL::Given_parameters given;
+  given.k = NL::given_value<unsigned int>(np, NLnp::number_of_neighbors);
+  given.iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
+                                      Nonlocal_smoothing::default_number_of_iterations(variant));
+  given.radius = CGAL::to_double(choose_parameter(get_parameter(np, internal_np::neighbor_radius),
+                                                  typename Kernel::FT(0)));
+  given.window = NL::given_value<unsigned int>(np, NLnp::peer_window_size);
+  given.wide_k = NL::given_value<unsigned int>(np, NLnp::wide_fit_size);
+  given.move_fraction = choose_parameter(get_parameter(np, NLnp::move_fraction), std::optional<double>());
+  given.sheet_following = choose_parameter(get_parameter(np, NLnp::sheet_following),
+                                           Nonlocal_smoothing::Sheet_following::FROM_DATA);
   NL::Paper_settings paper;
   paper.theta = choose_parameter(get_parameter(np, NLnp::similarity_threshold),
                                  Nonlocal_smoothing::default_similarity_threshold);
   paper.scheme = choose_parameter(get_parameter(np, NLnp::iteration_scheme),
                                   Nonlocal_smoothing::Iteration_scheme::RECOMPUTE_SIMILAR_PATCHES);
-  const std::optional<double> given_fraction =
-    choose_parameter(get_parameter(np, NLnp::move_fraction), std::optional<double>());
-  NL::check_move_fraction(given_fraction);
-  NL::check_given_parameter_values(given(k_given, choose_parameter(get_parameter(np, NLnp::number_of_neighbors), 0u)),
-                                   iterations, radius, paper.theta, paper.scheme,
-                                   given(window_given, choose_parameter(get_parameter(np, NLnp::peer_window_size), 0u)),
-                                   given(wide_given, choose_parameter(get_parameter(np, NLnp::wide_fit_size), 0u)));
+  paper.cap = choose_parameter(get_parameter(np, NLnp::maximum_similar_patches), std::size_t(0));
+  paper.principal_axes = choose_parameter(get_parameter(np, NLnp::descriptor_frame),
+                                          Nonlocal_smoothing::Descriptor_frame::PRINCIPAL_AXES)
+                         == Nonlocal_smoothing::Descriptor_frame::PRINCIPAL_AXES;
+  const Rpca rpca = choose_parameter<Rpca>(get_parameter(np, NLnp::rpca_traits));
+  const std::function<bool(double)> callback = choose_parameter(get_parameter(np, internal_np::callback),
+                                                                std::function<bool(double)>());
+  NL::check_given_parameters(given, paper.theta, paper.scheme);
 
   // Normalised frame, then distinct positions: the pipelines see each position once (the improved
-  // variant's in the order in which it visits them).
+  // variant's in the order in which it visits them). A default K needs at least the paper's
+  // table's K + 1 distinct points.
   NL::Normalized_frame frame(points.begin(), points.end(), point_map);
   NL::Distinct_positions distinct = NL::distinct_positions(frame.take_points());
   if(variant == Variant::IMPROVED)
     NL::sort_along_hilbert_curve(distinct);
   std::vector<Eigen::Vector3d> positions = std::move(distinct.points);
   const std::size_t n = positions.size();
-
-  // A default K is measured on the cloud (improved variant) or read from the paper's table; a cloud
-  // must have more points than that table's K either way.
-  // The improved variant's fits follow each point's sheet unless the noise is well above the
-  // spacing (or as given).
-  const Nonlocal_smoothing::Sheet_following sheet_following =
-    choose_parameter(get_parameter(np, NLnp::sheet_following), Nonlocal_smoothing::Sheet_following::FROM_DATA);
-  // A given K needs more distinct points than itself, the default at least the paper's table's.
-  const unsigned int minimum_k = k_given ? choose_parameter(get_parameter(np, NLnp::number_of_neighbors), 0u)
-                                         : Nonlocal_smoothing::default_number_of_neighbors(n);
-  if(n <= minimum_k)
-    throw std::invalid_argument(who + "need more than number_of_neighbors = " + std::to_string(minimum_k) +
-                                " distinct points, got " + std::to_string(n));
-  // One KD-tree of the input serves those measures and the improved variant's first iteration.
-  std::unique_ptr<const NL::Neighbor_index> index;
-  // The improved variant shortens every move on clouds made mostly of parts thinner than its patches.
-  NL::Choices_from_data choices;
-  if(variant == Variant::IMPROVED)
-  {
-    index.reset(new NL::Neighbor_index(positions));
-    choices = NL::choose_from_data(sheet_following, given_fraction, positions, *index,
-                                   Nonlocal_smoothing::default_number_of_neighbors(n));
-  }
-  const bool sheet_fits = variant == Variant::IMPROVED && choices.sheet_fits;
-  const unsigned int k = k_given ? choose_parameter(get_parameter(np, NLnp::number_of_neighbors), 0u)
-                                 : NL::default_patch_size<ConcurrencyTag>(variant, sheet_fits, positions, index.get());
-  const std::function<bool(double)> callback = choose_parameter(get_parameter(np, internal_np::callback),
-                                                                std::function<bool(double)>());
-  // A cap of at least the number of points keeps every patch within theta, like no cap.
-  paper.cap = choose_parameter(get_parameter(np, NLnp::maximum_similar_patches), std::size_t(0));
-  if(paper.cap >= n)
-    paper.cap = 0;
-  paper.principal_axes = choose_parameter(get_parameter(np, NLnp::descriptor_frame),
-                                          Nonlocal_smoothing::Descriptor_frame::PRINCIPAL_AXES)
-                         == Nonlocal_smoothing::Descriptor_frame::PRINCIPAL_AXES;
-  const Rpca rpca = choose_parameter<Rpca>(get_parameter(np, NLnp::rpca_traits));
-  NL::Improved_settings improved;
-  improved.window = choose_parameter(get_parameter(np, NLnp::peer_window_size),
-                                     Nonlocal_smoothing::default_peer_window_size(k));
-
-  // The wide fits: by default for small k-nearest patches with the sheet fits (`Wide_fit_rule`).
-  const unsigned int wide_k =
-    wide_given ? choose_parameter(get_parameter(np, NLnp::wide_fit_size), 0u)
-               : (sheet_fits && radius == 0. ? NL::Wide_fit_rule().wide_size(k, std::size_t(n)) : 0u);
-
-  NL::check_parameter_values(k, minimum_k, n, std::size_t((std::numeric_limits<NL::Index>::max)()), iterations,
-                             radius, paper.theta, paper.scheme, improved.window, wide_k);
+  const unsigned int minimum_k = given.k ? *given.k : Nonlocal_smoothing::default_number_of_neighbors(n);
+  NL::check_enough_points(minimum_k, n);
+  const std::size_t largest_n = std::size_t((std::numeric_limits<NL::Index>::max)());
 
   Nonlocal_smoothing::Statistics stats;
   stats.variant = variant;
   stats.number_of_points = std::size_t(std::distance(points.begin(), points.end()));
   stats.number_of_distinct_points = n;
-  stats.number_of_neighbors = k;
   stats.bounding_box_diagonal = frame.diagonal();
-
-  // Units of progress per point and iteration: one per point of each stage.
-  const std::size_t units = variant == Variant::PAPER ? NL::paper_progress_units : NL::improved_progress_units(improved);
-  NL::Progress<ConcurrencyTag> progress(callback, std::size_t(iterations) * units * n);
   bool done = false;
+  std::vector<float> leverage; // the improved variant's first fits' leverages, for the risk estimate
+  NL::Choices_from_data readings;
   if(variant == Variant::PAPER)
   {
-    paper.k = k;
-    paper.radius = frame.to_normalized_length(radius);
-    paper.iterations = iterations;
+    paper.k = given.k ? *given.k : minimum_k;
+    NL::check_parameter_values(paper.k, minimum_k, n, largest_n, given.iterations, given.radius, paper.theta,
+                               paper.scheme, given.window.value_or(Nonlocal_smoothing::default_peer_window_size(paper.k)));
+    paper.radius = frame.to_normalized_length(given.radius);
+    paper.iterations = given.iterations;
+    stats.number_of_neighbors = paper.k;
     stats.similarity_threshold = paper.theta;
+    NL::Progress<ConcurrencyTag> progress(callback, std::size_t(given.iterations) * NL::paper_progress_units * n);
     done = NL::paper_pipeline<ConcurrencyTag>(positions, paper, rpca, progress, frame, stats);
+    progress.finish();
   }
   else
   {
-    improved.k = k;
-    if(sheet_fits)
-      NL::Sheet_update_rule().apply(k, improved.update);
-    else
-    {
-      improved.sheet.tau_in_sigmas = 0.;
-      improved.move_damping.threshold = 0.;
-    }
-    stats.sheet_following_fits = sheet_fits;
-    stats.move_fraction = choices.move_fraction;
-    stats.median_noise_excess = choices.median_excess;
-    improved.wide_k = sheet_fits ? wide_k : 0u;
-    stats.wide_fit_size = improved.wide_k;
-    improved.radius = frame.to_normalized_length(radius);
-    improved.iterations = iterations;
-    stats.peer_window_size = improved.window;
-    // The risk estimate reads the noise on the noise balls (which correct for their own truncation)
-    // and the first iteration's leverages.
-    std::vector<float> leverage;
+    // One KD-tree of the input serves the choices from the data and the first iteration.
+    std::unique_ptr<const NL::Neighbor_index> index(new NL::Neighbor_index(positions));
+    const NL::Improved_choice choice = NL::choose_improved_settings<ConcurrencyTag>(
+      given, frame.to_normalized_length(given.radius), positions, *index, n);
+    const NL::Improved_settings& improved = choice.settings;
+    NL::check_parameter_values(improved.k, minimum_k, n, largest_n, given.iterations, given.radius, paper.theta,
+                               paper.scheme, improved.window, given.wide_k.value_or(improved.wide_k));
+    readings = choice.readings;
+    NL::record_improved_choices(choice, stats);
+    NL::Progress<ConcurrencyTag> progress(callback,
+                                          std::size_t(given.iterations) * NL::improved_progress_units(improved) * n);
     done = NL::improved_pipeline<ConcurrencyTag>(positions, improved, progress, frame, stats, std::move(index),
                                                  &leverage);
-    if(done)
-      NL::record_risk_estimate(NL::estimate_risk(NL::squared_moves(points, point_map, frame, distinct, positions),
-                                                 leverage, choices.noise_sigma, choices.move_fraction),
-                               frame, stats);
+    progress.finish();
   }
-  progress.finish();
 
   if(!done)
   {
@@ -461,7 +406,12 @@ nonlocal_position_smooth_point_set(PointRange& points,
     stats.iterations.clear();
     return stats;
   }
-  stats.mean_displacement = NL::write_positions(points, point_map, frame, distinct, positions, choices.move_fraction);
+  std::vector<float> squared_moves;
+  stats.mean_displacement = NL::write_positions(points, point_map, frame, distinct, positions, readings.move_fraction,
+                                                variant == Variant::IMPROVED ? &squared_moves : nullptr);
+  if(variant == Variant::IMPROVED)
+    NL::record_risk_estimate(NL::estimate_risk(squared_moves, leverage, readings.noise_sigma, readings.move_fraction),
+                             frame, stats);
   return stats;
 }
 

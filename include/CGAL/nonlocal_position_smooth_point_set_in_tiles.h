@@ -8,11 +8,11 @@
 
 #include <CGAL/nonlocal_position_smooth_point_set.h>
 #include <CGAL/Nonlocal_smoothing/tiling.h>
-#include <CGAL/Nonlocal_smoothing/internal/data_scale.h>
-#include <CGAL/Nonlocal_smoothing/internal/distinct_positions.h>
-#include <CGAL/Nonlocal_smoothing/internal/normalized_frame.h>
-#include <CGAL/Nonlocal_smoothing/internal/patches.h>
-#include <CGAL/Nonlocal_smoothing/internal/tile_settings.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/default_settings.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/distinct_positions.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/normalized_frame.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/patches.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/tile_settings.h>
 
 #include <algorithm>
 #include <optional>
@@ -107,15 +107,22 @@ Tile_settings measure_tile_settings(const std::vector<Eigen::Vector3d>& sample, 
   Normalized_frame frame(sample.begin(), sample.end(), CGAL::Identity_property_map<Eigen::Vector3d>());
   const std::vector<Eigen::Vector3d> positions = distinct_positions(frame.take_points()).points;
   const Neighbor_index index(positions);
+  Given_parameters given;
+  given.k = k != 0 ? std::optional<unsigned int>(k) : std::nullopt;
+  given.window = window != 0 ? std::optional<unsigned int>(window) : std::nullopt;
+  given.wide_k = wide_k;
+  given.move_fraction = move_fraction;
+  given.sheet_following = sheet_following;
+  given.iterations = iterations;
+  const Improved_choice choice =
+    choose_improved_settings<ConcurrencyTag>(given, frame.to_normalized_length(radius), positions, index, n);
   Tile_settings s;
-  const Choices_from_data choices = choose_from_data(sheet_following, move_fraction, positions, index,
-                                                     CGAL::Nonlocal_smoothing::default_number_of_neighbors(n));
-  s.sheet_fits = choices.sheet_fits;
-  s.move_fraction = choices.move_fraction;
-  s.median_noise_excess = choices.median_excess;
-  s.k = k != 0 ? k : default_patch_size<ConcurrencyTag>(Variant::IMPROVED, s.sheet_fits, positions, &index, n);
-  s.window = window != 0 ? window : CGAL::Nonlocal_smoothing::default_peer_window_size(s.k);
-  s.wide_k = wide_k ? *wide_k : (s.sheet_fits && radius == 0. ? Wide_fit_rule().wide_size(s.k, n) : 0u);
+  s.sheet_fits = choice.readings.sheet_fits;
+  s.move_fraction = choice.readings.move_fraction;
+  s.median_noise_excess = choice.readings.median_excess;
+  s.k = choice.settings.k;
+  s.window = choice.settings.window;
+  s.wide_k = wide_k ? *wide_k : choice.settings.wide_k;
   s.iterations = iterations;
   s.window_radius = frame.to_input_length(neighbor_radius_quantile(index, positions, s.window));
   s.patch_radius = frame.to_input_length(neighbor_radius_quantile(index, positions, (std::max)(s.k, s.wide_k)));

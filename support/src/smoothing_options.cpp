@@ -3,7 +3,7 @@
 
 #include <CGAL/Nonlocal_smoothing/support/smoothing_options.h>
 
-#include <CGAL/Nonlocal_smoothing/internal/wide_fit_rule.h>
+#include <CGAL/Nonlocal_smoothing/internal/improved/wide_fit_rule.h>
 
 #include <boost/program_options/errors.hpp>
 #include <boost/program_options/parsers.hpp>

@@ -13,7 +13,7 @@ rm -rf "$WORK"
 mkdir -p "$WORK"
 cmake --install "$BUILD" --prefix "$WORK/prefix" >"$WORK/install.log"
 test -f "$WORK/prefix/include/CGAL/nonlocal_position_smooth_point_set.h"
-test -f "$WORK/prefix/include/CGAL/Nonlocal_smoothing/internal/improved_pipeline.h"
+test -f "$WORK/prefix/include/CGAL/Nonlocal_smoothing/internal/improved/improved_pipeline.h"
 if [ -e "$WORK/prefix/include/CGAL/Point_set_processing_3" ]; then
   echo "install_check: the package installed files into CGAL's own Point_set_processing_3 folder" >&2
   exit 1

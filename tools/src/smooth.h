@@ -7,7 +7,7 @@
 #include "point_set_io.h"
 
 #include <CGAL/Nonlocal_smoothing/statistics.h>
-#include <CGAL/Nonlocal_smoothing/internal/tile_settings.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/tile_settings.h>
 #include <CGAL/Nonlocal_smoothing/support/smoothing_options.h>
 
 #include <Eigen/Core>

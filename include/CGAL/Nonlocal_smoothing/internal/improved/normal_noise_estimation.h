@@ -1,0 +1,120 @@
+// Copyright (c) 2026 CGAL Non-local Smoothing contributors.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_NONLOCAL_SMOOTHING_INTERNAL_IMPROVED_NORMAL_NOISE_ESTIMATION_H
+#define CGAL_NONLOCAL_SMOOTHING_INTERNAL_IMPROVED_NORMAL_NOISE_ESTIMATION_H
+
+#include <CGAL/Nonlocal_smoothing/internal/improved/height_ring_descriptor.h>
+#include <CGAL/Nonlocal_smoothing/internal/common/streaming_median.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+/// \cond SKIP_IN_MANUAL
+namespace CGAL {
+namespace Nonlocal_smoothing {
+namespace internal {
+
+inline double median_of(std::vector<double> v)
+{
+  if(v.empty())
+    return 0.;
+  const std::size_t m = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + m, v.end());
+  return v[m];
+}
+
+// Noise level along the normal: the median over patches of the quadric fit's dof-corrected RMS
+// residual. Smooth patches, the majority, fit a quadric up to the noise, so the median ignores the
+// patches across sharp features, whose residuals also hold the shape. On a sampled surface with
+// Gaussian noise of standard deviation sigma this is within a few percent of sigma (see
+// doc/design_notes.md), which lets every later scale follow the data instead of a user threshold.
+// The medians of the fits are taken without a copy of the values (`streaming_median()`): they
+// run at the iteration's peak.
+inline double estimate_normal_noise(const std::vector<Height_fit>& fits)
+{
+  return streaming_median(fits.size(), [&](std::size_t i) { return fits[i].rms_residual; });
+}
+
+// The same median on small patches of `k` points, made unbiased: the dof-corrected residual of a
+// quadric fit to Gaussian noise is sigma sqrt(chi^2_d / d), d = k - 6, whose median falls short of
+// sigma by the factor sqrt(median(chi^2_d) / d) ~ (1 - 2 / (9 d))^(3/2) (Wilson-Hilferty): 0.92
+// for d = 4, 0.99 for d = 44. Small patches are what stay on one side of a thin wall.
+inline double estimate_normal_noise_small_patches(const std::vector<Height_fit>& fits, unsigned int k)
+{
+  const double d = double(k) - 6.;
+  const double median = estimate_normal_noise(fits);
+  if(!(d >= 1.))
+    return median;
+  return median * std::pow(1. - 2. / (9. * d), -1.5);
+}
+
+// The noise that the median of single-sheet fits would read, taken from the lower decile of the
+// fits of `k` points: patches that reach across a thin wall or a fine crease hold the shape in their
+// residuals, and on shapes made mostly of such parts they lift the median (by 15% and 27% on PU-Net
+// pulley and focal-octa at 10k points and 1% noise), while the lower decile still reads the patches
+// that lie on one sheet. The decile is scaled by the ratio of the median to the lower decile of
+// sigma sqrt(chi^2_d / d), d = k - 6 (Wilson-Hilferty, as above), so that where the fits lie on one
+// sheet the result is their median (within 4% on the other PU-Net shapes, before any smoothing).
+inline double estimate_single_sheet_median_noise(const std::vector<Height_fit>& fits, unsigned int k)
+{
+  if(fits.empty())
+    return 0.;
+  const double d = double(k) - 6.;
+  if(!(d >= 1.))
+    return estimate_normal_noise(fits);
+  // The standard normal quantile of the lower decile (a constant: Boost.Math's quantile() returns
+  // NaN under -frounding-math, which CGAL requires).
+  constexpr double decile = 0.1, decile_z = -1.2815515655446004;
+  // sqrt(chi^2_d / d) at the standard normal quantile z: (1 - 2 / (9 d) + z sqrt(2 / (9 d)))^(3/2).
+  auto rms_quantile = [d](double z)
+  {
+    const double a = 1. - 2. / (9. * d) + z * std::sqrt(2. / (9. * d));
+    return std::sqrt(a * a * a);
+  };
+  const std::size_t q = std::size_t(decile * double(fits.size()));
+  const double lower = streaming_select(fits.size(), q, [&](std::size_t i) { return fits[i].rms_residual; });
+  return lower * rms_quantile(0.) / rms_quantile(decile_z);
+}
+
+// Robust spread of the centre residuals c_i - a_i (1.4826 x median absolute value, the Gaussian
+// standard deviation for pure noise): the noise of one residual in the non-local mean.
+inline double residual_spread(const std::vector<Height_fit>& fits)
+{
+  return 1.4826 * streaming_median(fits.size(), [&](std::size_t i)
+  {
+    return std::abs(fits[i].centre_height - fits[i].fitted_height());
+  });
+}
+
+// Rescales descriptors to noise units: component k is divided by sigma / sqrt(m_k), m_k the median
+// number of points behind it (the ring's count for a ring mean, half of it for a harmonic), i.e. by
+// the standard deviation a ring mean of pure noise would have. Two patches of the same shape are
+// then at squared distance about 2 x dimension, whatever the noise level and the density.
+inline void normalize_descriptors(std::vector<Height_ring_descriptor>& descriptors,
+                                  const Ring_count_histogram<Height_ring_layout::rings>& counts, double sigma)
+{
+  constexpr std::size_t R = Height_ring_layout::rings, H = Height_ring_layout::harmonics;
+  if(!(sigma > 0.))
+    return;
+  for(std::size_t r = 0; r < R; ++r)
+  {
+    // Halving every count halves their median exactly: the harmonics' median is half the ring's.
+    const double ring_median = counts.median(r);
+    for(std::size_t q = 0; q <= H; ++q)
+    {
+      const double m = q == 0 ? ring_median : 0.5 * ring_median;
+      const double scale = std::sqrt((std::max)(m, 1.)) / sigma;
+      for(Height_ring_descriptor& d : descriptors)
+        d[r * (1 + H) + q] *= scale;
+    }
+  }
+}
+
+} // namespace internal
+} // namespace Nonlocal_smoothing
+} // namespace CGAL
+/// \endcond
+
+#endif // CGAL_NONLOCAL_SMOOTHING_INTERNAL_IMPROVED_NORMAL_NOISE_ESTIMATION_H
