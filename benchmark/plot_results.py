@@ -2,11 +2,14 @@
 """Plots and target summary from the benchmark's CSV files (Debian python3-matplotlib, numpy).
 
   plot_results.py RESULTS_DIR [--scaling SCALING_DIR] [--render MODEL:LEVEL]
-                  [--feature-rich fandisk_large]
+                  [--feature-rich fandisk_large] [--replace CSV ...] [--methods a,b,...]
 
-Reads RESULTS_DIR/results.csv (nonlocal_quality_benchmark) and writes into RESULTS_DIR:
+Reads RESULTS_DIR/results.csv (nonlocal_quality_benchmark); the rows of each --replace CSV (a later
+run of the same protocol, e.g. of the default call alone) replace the rows of the same model, N,
+noise and method, and --methods keeps only the methods listed. Writes into RESULTS_DIR:
   error_vs_noise.png  CD, MSE10 and P2S mean against the noise level, one panel per model;
-  time_vs_n.png       wall seconds against N, from SCALING_DIR/results.csv (a run with --n a,b,c);
+  time_vs_n.png       (into SCALING_DIR) wall seconds against N, from SCALING_DIR/results.csv
+                      (a run with --n a,b,c);
   render_MODEL.png    noisy / best of ours / best peer (lowest CD), coloured by point-to-surface
                       error, from RESULTS_DIR/clouds (a run with --save-clouds MODEL:LEVEL);
   targets.md          the benchmark's targets checked against the table, with margins.
@@ -37,6 +40,16 @@ def read_rows(path):
             r["skipped"] = r["notes"].startswith("skipped")
             rows.append(r)
     return rows
+
+
+def merge_rows(rows, later):
+    """rows with each row of later replacing the row of the same model, N, noise and method (in
+    its place), or appended."""
+    key = lambda r: (r["model"], r["n"], r["noise"], r["method"])
+    merged = {key(r): r for r in rows}
+    for r in later:
+        merged[key(r)] = r
+    return list(merged.values())
 
 
 def method_order(rows):
@@ -225,12 +238,20 @@ def main():
     ap.add_argument("--render", default=None, help="MODEL:LEVEL saved with --save-clouds")
     ap.add_argument("--feature-rich", default="fandisk_large")
     ap.add_argument("--ours", default="default-i2", help="our row in the rendering (default: the library's default call)")
+    ap.add_argument("--replace", nargs="+", default=[], metavar="CSV",
+                    help="results.csv of later runs whose rows replace the same model, N, noise and method")
+    ap.add_argument("--methods", default=None, help="comma-separated methods to keep (default: all)")
     a = ap.parse_args()
     rows = read_rows(os.path.join(a.results, "results.csv"))
+    for path in a.replace:
+        rows = merge_rows(rows, read_rows(path))
+    if a.methods:
+        keep = a.methods.split(",")
+        rows = [r for r in rows if r["method"] in keep]
     plot_error_vs_noise(rows, os.path.join(a.results, "error_vs_noise.png"))
     targets(rows, a.feature_rich.split(","), os.path.join(a.results, "targets.md"))
     if a.scaling:
-        plot_time_vs_n(read_rows(os.path.join(a.scaling, "results.csv")), os.path.join(a.results, "time_vs_n.png"))
+        plot_time_vs_n(read_rows(os.path.join(a.scaling, "results.csv")), os.path.join(a.scaling, "time_vs_n.png"))
     if a.render:
         model, level = a.render.rsplit(":", 1)
         plot_render(rows, os.path.join(a.results, "clouds"), model, float(level),
