@@ -261,7 +261,9 @@ void write_markdown(const Options& o, const std::vector<Row>& rows, double total
     if(k.str() != key)
     {
       key = k.str();
-      md << "\n## " << r.model << ", N = " << r.n << ", noise " << r.noise * 100 << "%\n\n"
+      // The table's fixed notation would print 1.5% as "2%".
+      md << "\n## " << r.model << ", N = " << r.n << ", noise " << std::defaultfloat << std::setprecision(6)
+         << r.noise * 100 << std::fixed << "%\n\n"
          << "| method | CD | MSE10 | MSE10-paper | P2S mean | P2S p95 | s | s/iter | RSS MiB |\n"
          << "|---|---|---|---|---|---|---|---|---|\n";
     }
