@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 # Type stubs of the package: smooth() of _core on NumPy arrays, and on Open3D point clouds.
 
-from typing import Literal, Optional, Tuple, overload
+from typing import Literal, Tuple, Unpack, overload
 
 import numpy.typing as npt
 from open3d.geometry import PointCloud  # type: ignore[import]  # optional at run time
@@ -11,7 +11,7 @@ from ._core import Cancelled as Cancelled
 from ._core import IterationStatistics as IterationStatistics
 from ._core import StageTimes as StageTimes
 from ._core import Statistics as Statistics
-from ._core import _Float, _Progress
+from ._core import _Float, _SmoothOptions
 from ._core import __version__ as __version__
 from .tiled import smooth_tiled as smooth_tiled
 
@@ -19,81 +19,17 @@ __all__ = ["Cancelled", "smooth", "smooth_tiled", "__version__"]
 
 @overload
 def smooth(
-    points: npt.NDArray[_Float],
-    *,
-    variant: Literal["default", "improved", "paper"] = "default",
-    k: Optional[int] = None,
-    iterations: Optional[int] = None,
-    radius: Optional[float] = None,
-    peer_window: Optional[int] = None,
-    sheet_fits: Optional[Literal["auto", "always", "never"]] = None,
-    wide_fit_size: Optional[int] = None,
-    move_fraction: Optional[float] = None,
-    theta: Optional[float] = None,
-    scheme: Optional[Literal[1, 2]] = None,
-    max_similar: Optional[int] = None,
-    descriptor_frame: Optional[Literal["principal_axes", "input_axes"]] = None,
-    threads: Optional[int] = None,
-    progress: Optional[_Progress] = None,
-    return_statistics: Literal[False] = False,
+    points: npt.NDArray[_Float], *, return_statistics: Literal[False] = False, **options: Unpack[_SmoothOptions]
 ) -> npt.NDArray[_Float]: ...
 @overload
 def smooth(
-    points: npt.NDArray[_Float],
-    *,
-    variant: Literal["default", "improved", "paper"] = "default",
-    k: Optional[int] = None,
-    iterations: Optional[int] = None,
-    radius: Optional[float] = None,
-    peer_window: Optional[int] = None,
-    sheet_fits: Optional[Literal["auto", "always", "never"]] = None,
-    wide_fit_size: Optional[int] = None,
-    move_fraction: Optional[float] = None,
-    theta: Optional[float] = None,
-    scheme: Optional[Literal[1, 2]] = None,
-    max_similar: Optional[int] = None,
-    descriptor_frame: Optional[Literal["principal_axes", "input_axes"]] = None,
-    threads: Optional[int] = None,
-    progress: Optional[_Progress] = None,
-    return_statistics: Literal[True],
+    points: npt.NDArray[_Float], *, return_statistics: Literal[True], **options: Unpack[_SmoothOptions]
 ) -> Tuple[npt.NDArray[_Float], Statistics]: ...
 @overload
 def smooth(
-    points: PointCloud,
-    *,
-    variant: Literal["default", "improved", "paper"] = "default",
-    k: Optional[int] = None,
-    iterations: Optional[int] = None,
-    radius: Optional[float] = None,
-    peer_window: Optional[int] = None,
-    sheet_fits: Optional[Literal["auto", "always", "never"]] = None,
-    wide_fit_size: Optional[int] = None,
-    move_fraction: Optional[float] = None,
-    theta: Optional[float] = None,
-    scheme: Optional[Literal[1, 2]] = None,
-    max_similar: Optional[int] = None,
-    descriptor_frame: Optional[Literal["principal_axes", "input_axes"]] = None,
-    threads: Optional[int] = None,
-    progress: Optional[_Progress] = None,
-    return_statistics: Literal[False] = False,
+    points: PointCloud, *, return_statistics: Literal[False] = False, **options: Unpack[_SmoothOptions]
 ) -> PointCloud: ...
 @overload
 def smooth(
-    points: PointCloud,
-    *,
-    variant: Literal["default", "improved", "paper"] = "default",
-    k: Optional[int] = None,
-    iterations: Optional[int] = None,
-    radius: Optional[float] = None,
-    peer_window: Optional[int] = None,
-    sheet_fits: Optional[Literal["auto", "always", "never"]] = None,
-    wide_fit_size: Optional[int] = None,
-    move_fraction: Optional[float] = None,
-    theta: Optional[float] = None,
-    scheme: Optional[Literal[1, 2]] = None,
-    max_similar: Optional[int] = None,
-    descriptor_frame: Optional[Literal["principal_axes", "input_axes"]] = None,
-    threads: Optional[int] = None,
-    progress: Optional[_Progress] = None,
-    return_statistics: Literal[True],
+    points: PointCloud, *, return_statistics: Literal[True], **options: Unpack[_SmoothOptions]
 ) -> Tuple[PointCloud, Statistics]: ...

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 # Type stubs of the compiled module; the docstrings are in the module (help(smooth)).
 
-from typing import Callable, List, Literal, Optional, Tuple, TypedDict, TypeVar, Union, overload
+from typing import Callable, List, Literal, Optional, Tuple, TypedDict, TypeVar, Unpack, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -54,43 +54,29 @@ class Statistics(TypedDict):
 
 _Progress = Callable[[float], Optional[bool]]
 
+# The keywords of smooth() besides return_statistics (each one left out takes the library's
+# default; the docstring gives them): one list for every overload, here and in the package's stub.
+class _SmoothOptions(TypedDict, total=False):
+    variant: Literal["default", "improved", "paper"]
+    k: Optional[int]
+    iterations: Optional[int]
+    radius: Optional[float]
+    peer_window: Optional[int]
+    sheet_fits: Optional[Literal["auto", "always", "never"]]
+    wide_fit_size: Optional[int]
+    move_fraction: Optional[float]
+    theta: Optional[float]
+    scheme: Optional[Literal[1, 2]]
+    max_similar: Optional[int]
+    descriptor_frame: Optional[Literal["principal_axes", "input_axes"]]
+    threads: Optional[int]
+    progress: Optional[_Progress]
+
 @overload
 def smooth(
-    points: npt.NDArray[_Float],
-    *,
-    variant: Literal["default", "improved", "paper"] = "default",
-    k: Optional[int] = None,
-    iterations: Optional[int] = None,
-    radius: Optional[float] = None,
-    peer_window: Optional[int] = None,
-    sheet_fits: Optional[Literal["auto", "always", "never"]] = None,
-    wide_fit_size: Optional[int] = None,
-    move_fraction: Optional[float] = None,
-    theta: Optional[float] = None,
-    scheme: Optional[Literal[1, 2]] = None,
-    max_similar: Optional[int] = None,
-    descriptor_frame: Optional[Literal["principal_axes", "input_axes"]] = None,
-    threads: Optional[int] = None,
-    progress: Optional[_Progress] = None,
-    return_statistics: Literal[False] = False,
+    points: npt.NDArray[_Float], *, return_statistics: Literal[False] = False, **options: Unpack[_SmoothOptions]
 ) -> npt.NDArray[_Float]: ...
 @overload
 def smooth(
-    points: npt.NDArray[_Float],
-    *,
-    variant: Literal["default", "improved", "paper"] = "default",
-    k: Optional[int] = None,
-    iterations: Optional[int] = None,
-    radius: Optional[float] = None,
-    peer_window: Optional[int] = None,
-    sheet_fits: Optional[Literal["auto", "always", "never"]] = None,
-    wide_fit_size: Optional[int] = None,
-    move_fraction: Optional[float] = None,
-    theta: Optional[float] = None,
-    scheme: Optional[Literal[1, 2]] = None,
-    max_similar: Optional[int] = None,
-    descriptor_frame: Optional[Literal["principal_axes", "input_axes"]] = None,
-    threads: Optional[int] = None,
-    progress: Optional[_Progress] = None,
-    return_statistics: Literal[True],
+    points: npt.NDArray[_Float], *, return_statistics: Literal[True], **options: Unpack[_SmoothOptions]
 ) -> Tuple[npt.NDArray[_Float], Statistics]: ...

@@ -16,13 +16,17 @@ PACKAGE = pathlib.Path(cgal_nonlocal_smoothing.__file__).parent
 
 
 def stub_keywords(stub="_core.pyi", count=2):
+    """The keywords every overload of smooth() in `stub` takes: its own and those of _SmoothOptions."""
     tree = ast.parse((PACKAGE / stub).read_text())
     overloads = [node for node in tree.body if isinstance(node, ast.FunctionDef) and node.name == "smooth"]
     assert len(overloads) == count
-    names = [[a.arg for a in o.args.kwonlyargs] for o in overloads]
-    assert all(n == names[0] for n in names)
-    assert all([a.arg for a in o.args.args] == ["points"] for o in overloads)
-    return names[0]
+    for o in overloads:
+        assert [a.arg for a in o.args.args] == ["points"]
+        assert [a.arg for a in o.args.kwonlyargs] == ["return_statistics"]
+        assert o.args.kwarg is not None and ast.unparse(o.args.kwarg.annotation) == "Unpack[_SmoothOptions]"
+    core = ast.parse((PACKAGE / "_core.pyi").read_text())
+    (options,) = [node for node in core.body if isinstance(node, ast.ClassDef) and node.name == "_SmoothOptions"]
+    return [a.target.id for a in options.body if isinstance(a, ast.AnnAssign)] + ["return_statistics"]
 
 
 def test_package_stub_has_the_array_and_open3d_overloads():
