@@ -81,6 +81,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/support/CMakeLists.txt)
   add_subdirectory(support)
 endif()
 
+# The tool's command line, shared by the tool and the Python module.
+if(NONLOCAL_BUILD_TOOLS OR NONLOCAL_BUILD_PYTHON)
+  include(tools/command_line.cmake)
+endif()
+
 # Before test/, whose install check imports the installed module.
 if(NONLOCAL_BUILD_PYTHON)
   add_subdirectory(python)

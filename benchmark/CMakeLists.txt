@@ -45,7 +45,7 @@ target_compile_definitions(nonlocal_tiled_vs_single PRIVATE NONLOCAL_MESH_DIR="$
 
 # The input of benchmark/run_tiled.sh.
 add_executable(make_noisy_ply make_noisy_ply.cpp)
-target_link_libraries(make_noisy_ply PRIVATE nonlocal_support)
+target_link_libraries(make_noisy_ply PRIVATE nonlocal_io)
 
 # Not on nonlocal_benchmark_pcl: PCL's headers and flags.
 nonlocal_use_precompiled_headers(nonlocal_benchmark_runners nonlocal_quality_benchmark nonlocal_speed_benchmark

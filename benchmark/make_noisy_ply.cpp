@@ -7,9 +7,10 @@
 // give the same file on every machine.
 
 #include <CGAL/IO/write_ply_points.h>
+#include <CGAL/Nonlocal_smoothing/support/io/atomic_file.h>
 #include <CGAL/Nonlocal_smoothing/support/mesh_sampling.h>
 
-#include <fstream>
+#include <ostream>
 #include <iostream>
 #include <string>
 
@@ -28,13 +29,11 @@ int main(int argc, char** argv)
     const unsigned int seed = unsigned(std::stoul(argv[4]));
     std::vector<S::Point_3> points = S::sample_mesh(mesh, std::stoul(argv[2]), seed);
     S::add_gaussian_noise(points, std::stod(argv[3]) * S::bounding_box_diagonal(points), seed + 1);
-    std::ofstream os(argv[5], std::ios::binary);
-    CGAL::IO::set_binary_mode(os);
-    if(!CGAL::IO::write_PLY(os, points) || !os.flush())
-    {
-      std::cerr << "make_noisy_ply: cannot write " << argv[5] << std::endl;
-      return 1;
-    }
+    // Written in full or not at all, so that an interrupted run leaves no truncated input.
+    CGAL::Nonlocal_smoothing::support::io::write_file_atomically(argv[5], [&](std::ostream& os) {
+      CGAL::IO::set_binary_mode(os);
+      return CGAL::IO::write_PLY(os, points) && os.flush();
+    });
   }
   catch(const std::exception& e)
   {

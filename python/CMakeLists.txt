@@ -21,23 +21,15 @@ pybind11_add_module(nonlocal_smoothing_python MODULE NO_EXTRAS
   src/smooth_parallel.cpp
   src/tiles.cpp
   src/command_line_binding.cpp
-  src/tool_smoothing.cpp
-  # smooth_tiled() reads and writes its files with the tool's code (CGAL's PLY reader and writer),
-  # and `python3 -m cgal_nonlocal_smoothing` is the tool's command line, on the module's smoothing.
-  ${PROJECT_SOURCE_DIR}/tools/src/point_set_io.cpp
-  ${PROJECT_SOURCE_DIR}/tools/src/tile_files.cpp
-  ${PROJECT_SOURCE_DIR}/tools/src/command_line.cpp
-  ${PROJECT_SOURCE_DIR}/tools/src/options.cpp
-  ${PROJECT_SOURCE_DIR}/tools/src/progress.cpp
-  ${PROJECT_SOURCE_DIR}/tools/src/tiled_run.cpp)
-# The tool's sources, and the support code (optional named parameters, the options' parser).
-target_include_directories(nonlocal_smoothing_python PRIVATE ${PROJECT_SOURCE_DIR}/tools/src)
+  src/tool_smoothing.cpp)
 set_target_properties(nonlocal_smoothing_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${_package_dir})
-target_link_libraries(nonlocal_smoothing_python PRIVATE CGAL_nonlocal_smoothing nonlocal_smoothing_options)
-target_compile_definitions(nonlocal_smoothing_python PRIVATE NONLOCAL_SMOOTHING_VERSION="${PROJECT_VERSION}"
-  NONLOCAL_SMOOTH_VERSION="${PROJECT_VERSION}")
+# smooth_tiled() reads and writes its files through the IO library (CGAL's PLY reader and writer),
+# and `python3 -m cgal_nonlocal_smoothing` is the tool's command line (nonlocal_command_line, which
+# links the IO library and the options' parser), on the module's smoothing (tool_smoothing.cpp).
+target_link_libraries(nonlocal_smoothing_python PRIVATE CGAL_nonlocal_smoothing nonlocal_command_line)
+target_compile_definitions(nonlocal_smoothing_python PRIVATE NONLOCAL_SMOOTHING_VERSION="${PROJECT_VERSION}")
 
 # Its own precompiled headers: the module is compiled position-independent, with hidden symbols.
 nonlocal_precompile_headers(nonlocal_smoothing_python EXTRA <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h>)

@@ -12,6 +12,14 @@ if(NONLOCAL_BUILD_TOOLS OR NONLOCAL_BUILD_BENCHMARKS OR NONLOCAL_BUILD_PYTHON)
   add_library(nonlocal_smoothing_options STATIC src/smoothing_options.cpp)
   set_target_properties(nonlocal_smoothing_options PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(nonlocal_smoothing_options PUBLIC nonlocal_support Boost::program_options)
+
+  # Point-set files (PLY, XYZ, PWN, OFF) through CGAL's readers and writers, atomic writes, and the
+  # files of a run in tiles (include/CGAL/Nonlocal_smoothing/support/io/), for the tool, the Python
+  # module and the benchmark programs. No process-wide state: safe from several threads on different
+  # files. Position-independent, for the Python module.
+  add_library(nonlocal_io STATIC src/io/atomic_file.cpp src/io/point_set_io.cpp src/io/tile_files.cpp)
+  set_target_properties(nonlocal_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(nonlocal_io PUBLIC nonlocal_support CGAL::CGAL)
 endif()
 
 if(NONLOCAL_BUILD_TESTS)

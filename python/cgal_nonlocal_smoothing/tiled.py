@@ -17,7 +17,7 @@ import numpy as np
 
 from ._core import _assemble_tiles, _plan_tiles, smooth
 
-# The tile and result files' entries (tools/src/tile_files.h): the input index, with bit 63 set for
+# The tile and result files' entries (support/include/CGAL/Nonlocal_smoothing/support/io/tile_files.h): the input index, with bit 63 set for
 # a core point, and x, y, z.
 _ENTRY = np.dtype([("index", "<u8"), ("xyz", "<f8", (3,))])
 _CORE = np.uint64(1) << np.uint64(63)

@@ -1,16 +1,17 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// The nonlocal_smooth tool's command line (tools/src/command_line.h) in the Python module: the
-// same parser, checks, files, messages and exit codes, with Python's streams, a progress display
-// written in Python (the package's tqdm bar) and Python's Ctrl-C. The run goes on a worker thread;
-// the calling thread waits without the GIL and takes it every 50 ms to check for signals, which
-// Python delivers on the main thread only.
+// The nonlocal_smooth tool's command line (nonlocal_command_line,
+// nonlocal_smooth_tool/command_line.h) in the Python module: the same parser, checks, files,
+// messages and exit codes, with Python's streams, a progress display written in Python (the
+// package's tqdm bar) and Python's Ctrl-C. The run goes on a worker thread; the calling thread
+// waits without the GIL and takes it every 50 ms to check for signals, which Python delivers on the
+// main thread only.
 
 #include "command_line_binding.h"
 #include "watched_run.h"
 
-#include "command_line.h"
+#include <nonlocal_smooth_tool/command_line.h>
 
 #include <pybind11/stl.h>
 

@@ -1,13 +1,13 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// The first and last steps of a run in tiles through files (the tool's tile_files.h), for the
+// The first and last steps of a run in tiles through files (the IO library's tile_files.h), for the
 // package's smooth_tiled(), which runs the middle step, smooth() of each tile, as Dask tasks.
 
 #include "tiles.h"
 
-#include "smooth.h"
-#include "tile_files.h"
+#include <nonlocal_smooth_tool/smooth.h>
+#include <nonlocal_smooth_tool/io.h>
 
 #include <CGAL/nonlocal_position_smooth_point_set_in_tiles.h>
 
@@ -107,8 +107,8 @@ void bind_tiles(py::module_& m)
 
 namespace nonlocal_smooth_tool {
 
-// The tile settings of the tool's command line in the module (tools/src/smooth.h): here, with the
-// instantiation that _plan_tiles() uses; the tool's options limit its threads.
+// The tile settings of the tool's command line in the module (nonlocal_smooth_tool/smooth.h): here,
+// with the instantiation that _plan_tiles() uses; the tool's options limit its threads.
 Tile_settings tile_settings(const std::vector<Eigen::Vector3d>& core, std::size_t n, const Smoothing_options& options)
 {
   namespace NL = CGAL::Nonlocal_smoothing;

@@ -1,12 +1,13 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// The smoothing of the tool's command line (tools/src/smooth.h) in the Python module, through the
-// module's own instantiations (smooth_rows), so that `python3 -m cgal_nonlocal_smoothing` runs the
-// tool's code without compiling the algorithm a second time. The points are copied into rows of
-// doubles and back: the same doubles as the tool's, so the same result bitwise.
+// The smoothing of the tool's command line (nonlocal_smooth_tool/smooth.h) in the Python module,
+// through the module's own instantiations (smooth_rows), so that
+// `python3 -m cgal_nonlocal_smoothing` runs the tool's code without compiling the algorithm a
+// second time. The points are copied into rows of doubles and back: the same doubles as the tool's,
+// so the same result bitwise.
 
-#include "smooth.h"
+#include <nonlocal_smooth_tool/smooth.h>
 #include "smooth_rows.h"
 
 #include <CGAL/Nonlocal_smoothing/support/smoothing_options.h>

@@ -1,11 +1,10 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#include "command_line.h"
+#include <nonlocal_smooth_tool/command_line.h>
 
-#include "options.h"
-#include "point_set_io.h"
-#include "smooth.h"
+#include <nonlocal_smooth_tool/options.h>
+#include <nonlocal_smooth_tool/smooth.h>
 #include "tiled_run.h"
 
 #include <chrono>
@@ -246,7 +245,8 @@ int run_in_tiles(const T::Front_end& f, const T::Options& o, std::chrono::steady
   try
   {
     report = T::smooth_ply_in_tiles(o.input, write_path, o.smoothing, T::Tile_request{o.tile_points, o.max_memory_bytes},
-                                    binary, progress, callback, [&f] { return f.interrupt_requested(); });
+                                    binary, progress, callback, [&f] { return f.interrupt_requested(); },
+                                    f.temporary_files);
   }
   catch(const std::invalid_argument& e)
   {
@@ -364,7 +364,7 @@ int run(const T::Front_end& f, const std::vector<std::string>& args)
   try
   {
     T::write_point_set_file_atomically(write_path, points, out_format, binary, info.ply_comments,
-                                       [&f] { return f.interrupt_requested(); });
+                                       [&f] { return f.interrupt_requested(); }, f.temporary_files);
   }
   catch(const T::Write_cancelled&)
   {

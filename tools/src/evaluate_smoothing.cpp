@@ -4,7 +4,7 @@
 // evaluate_smoothing CLEAN MESH CLOUD...: the quality figures of each CLOUD against the clean sample
 // CLEAN and the clean surface MESH (all in the same frame, as make_default_input writes them).
 
-#include "point_set_io.h"
+#include <CGAL/Nonlocal_smoothing/support/io/point_set_io.h>
 
 #include <CGAL/Nonlocal_smoothing/support/mesh_sampling.h>
 #include <CGAL/Nonlocal_smoothing/support/metrics.h>
@@ -13,14 +13,14 @@
 #include <iostream>
 
 namespace S = CGAL::Nonlocal_smoothing::support;
-namespace T = nonlocal_smooth_tool;
+namespace IO = CGAL::Nonlocal_smoothing::support::io;
 
 namespace {
 
 std::vector<S::Point_3> read_points(const std::string& path)
 {
-  T::Point_set ps;
-  T::read_point_set_file(path, ps);
+  IO::Point_set ps;
+  IO::read_point_set_file(path, ps);
   return std::vector<S::Point_3>(ps.points().begin(), ps.points().end());
 }
 

@@ -2,7 +2,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
 #include "interrupt.h"
-#include "point_set_io.h"
 
 #include <atomic>
 #include <csignal>
@@ -14,14 +13,15 @@ namespace {
 
 std::atomic<bool> g_interrupted(false);
 static_assert(std::atomic<bool>::is_always_lock_free, "the flag is set in a signal handler");
+// Constant-initialised (its constructor is constexpr): ready before any signal can arrive.
+CGAL::Nonlocal_smoothing::support::io::Temporary_file_registry g_temporary_files;
 
 extern "C" void on_interrupt(int)
 {
   if(g_interrupted.exchange(true))
   {
     // Only async-signal-safe calls here.
-    const char* temp = temporary_file_being_written();
-    if(temp[0] != '\0')
+    if(const char* temp = g_temporary_files.path())
       ::unlink(temp);
     static const char message[] = "\nnonlocal_smooth: interrupted, output not written\n";
     (void)!::write(2, message, sizeof(message) - 1);
@@ -42,5 +42,10 @@ void install_interrupt_handler()
 }
 
 bool interrupt_requested() { return g_interrupted.load(); }
+
+CGAL::Nonlocal_smoothing::support::io::Temporary_file_registry& interrupt_temporary_files()
+{
+  return g_temporary_files;
+}
 
 } // namespace nonlocal_smooth_tool

@@ -7,7 +7,7 @@
 // of that diagonal). Writes PREFIX_clean.xyz, PREFIX_noisy.xyz and PREFIX_mesh.off (normalised).
 // The same arguments give the same files on every machine.
 
-#include "point_set_io.h"
+#include <CGAL/Nonlocal_smoothing/support/io/point_set_io.h>
 
 #include <CGAL/Nonlocal_smoothing/support/mesh_sampling.h>
 #include <CGAL/Nonlocal_smoothing/support/smoothing_options.h>
@@ -17,16 +17,16 @@
 #include <iostream>
 
 namespace S = CGAL::Nonlocal_smoothing::support;
-namespace T = nonlocal_smooth_tool;
+namespace IO = CGAL::Nonlocal_smoothing::support::io;
 
 namespace {
 
 void write_xyz(const std::string& path, const std::vector<S::Point_3>& points)
 {
-  T::Point_set ps;
+  IO::Point_set ps;
   for(const S::Point_3& p : points)
     ps.insert(p);
-  T::write_point_set_file_atomically(path, ps, T::File_format::XYZ, false, "");
+  IO::write_point_set_file_atomically(path, ps, IO::File_format::XYZ, false, "");
 }
 
 } // namespace

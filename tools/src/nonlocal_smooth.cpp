@@ -4,9 +4,9 @@
 // nonlocal_smooth INPUT OUTPUT [options]: the command-line front end of
 // CGAL::nonlocal_position_smooth_point_set(). See `nonlocal_smooth --help` and tools/README.md.
 
-#include "command_line.h"
+#include <nonlocal_smooth_tool/command_line.h>
 #include "interrupt.h"
-#include "progress.h"
+#include <nonlocal_smooth_tool/progress.h>
 
 #include <iostream>
 #include <memory>
@@ -23,5 +23,6 @@ int main(int argc, char** argv)
   };
   f.interrupt_requested = T::interrupt_requested;
   f.install_interrupt_handler = T::install_interrupt_handler;
+  f.temporary_files = &T::interrupt_temporary_files();
   return T::run_command_line(std::vector<std::string>(argv + 1, argv + argc), f);
 }

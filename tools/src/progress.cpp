@@ -1,7 +1,7 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#include "progress.h"
+#include <nonlocal_smooth_tool/progress.h>
 
 #include <algorithm>
 #include <cmath>

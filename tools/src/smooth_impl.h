@@ -4,7 +4,7 @@
 #ifndef CGAL_NONLOCAL_SMOOTH_TOOL_SMOOTH_IMPL_H
 #define CGAL_NONLOCAL_SMOOTH_TOOL_SMOOTH_IMPL_H
 
-#include "smooth.h"
+#include <nonlocal_smooth_tool/smooth.h>
 
 #include <CGAL/nonlocal_position_smooth_point_set_in_tiles.h>
 #include <CGAL/Nonlocal_smoothing/support/smooth_with_options.h>

@@ -119,7 +119,8 @@ Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string
                                      const Smoothing_options& options, const Tile_request& request,
                                      std::optional<bool> binary_output, Progress_display& progress,
                                      const std::function<bool(double)>& callback,
-                                     const std::function<bool()>& cancelled)
+                                     const std::function<bool()>& cancelled,
+                                     Temporary_file_registry* temporary_files)
 {
   Tiled_run_report report;
   const Scratch_directory scratch(output);
@@ -162,7 +163,7 @@ Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string
   progress.end();
 
   progress.begin("writing");
-  assemble_tiles(scratch.path(), plan, output, binary_output.value_or(plan.binary_input), cancelled);
+  assemble_tiles(scratch.path(), plan, output, binary_output.value_or(plan.binary_input), cancelled, temporary_files);
   progress.end();
 
   const std::size_t n = std::size_t(plan.points);

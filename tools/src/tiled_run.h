@@ -4,9 +4,9 @@
 #ifndef CGAL_NONLOCAL_SMOOTH_TOOL_TILED_RUN_H
 #define CGAL_NONLOCAL_SMOOTH_TOOL_TILED_RUN_H
 
-#include "progress.h"
-#include "smooth.h"
-#include "tile_files.h"
+#include <nonlocal_smooth_tool/io.h>
+#include <nonlocal_smooth_tool/progress.h>
+#include <nonlocal_smooth_tool/smooth.h>
 
 #include <functional>
 #include <optional>
@@ -28,14 +28,17 @@ struct Tiled_run_report
 // without holding the cloud: the three steps of tile_files.h in a scratch directory next to
 // `output`, removed however the run ends. Only x, y, z are written, in binary PLY if
 // `binary_output` says so or, when it is empty, if the input is binary.
-// Returns with stats.interrupted if `callback` stopped the run (nothing written). Throws Io_error on
+// Returns with stats.interrupted if `callback` stopped the run (nothing written). The output is
+// written as write_file_atomically() writes it, recording its temporary file in `temporary_files`
+// if given. Throws Io_error on
 // unreadable input or a failed write, std::invalid_argument on a tile that cannot be smoothed or
 // a request that cannot be met.
 Tiled_run_report smooth_ply_in_tiles(const std::string& input, const std::string& output,
                                      const Smoothing_options& options, const Tile_request& request,
                                      std::optional<bool> binary_output, Progress_display& progress,
                                      const std::function<bool(double)>& callback,
-                                     const std::function<bool()>& cancelled);
+                                     const std::function<bool()>& cancelled,
+                                     Temporary_file_registry* temporary_files = nullptr);
 
 } // namespace nonlocal_smooth_tool
 

@@ -4,7 +4,7 @@
 enable_testing()
 
 add_executable(test_tool_units test_tool_units.cpp)
-target_link_libraries(test_tool_units PRIVATE nonlocal_smooth_cli)
+target_link_libraries(test_tool_units PRIVATE nonlocal_command_line)
 target_include_directories(test_tool_units PRIVATE ${PROJECT_SOURCE_DIR}/test) # test_support.h: the checks
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 add_test(NAME tool_units COMMAND sh -c
@@ -27,7 +27,7 @@ set_tests_properties(tool_tiled_run PROPERTIES COST 25) # among the first under 
 # The readers on a few thousand damaged files (tools/test/reader_mutation_test.cpp); the full run
 # with its counts is benchmark/reader_mutation/run.sh.
 add_executable(reader_mutation_test reader_mutation_test.cpp)
-target_link_libraries(reader_mutation_test PRIVATE nonlocal_smooth_cli)
+target_link_libraries(reader_mutation_test PRIVATE nonlocal_io)
 nonlocal_use_precompiled_headers(test_tool_units test_tiled_tool reader_mutation_test)
 add_test(NAME tool_reader_mutation COMMAND sh -c
          "rm -rf '${_work}/mutation' && exec '$<TARGET_FILE:reader_mutation_test>' '${_work}/mutation' --mutants 400")

@@ -13,7 +13,7 @@
 //                        [--memory-limit-mb MB] [--report FILE]
 //   reader_mutation_test --read FILE      (one file: prints "ok N points" or the error)
 
-#include "point_set_io.h"
+#include <CGAL/Nonlocal_smoothing/support/io/point_set_io.h>
 
 #include <cmath>
 #include <cstdint>
@@ -42,7 +42,7 @@
 #  endif
 #endif
 
-namespace T = nonlocal_smooth_tool;
+namespace IO = CGAL::Nonlocal_smoothing::support::io;
 
 namespace {
 
@@ -388,18 +388,18 @@ std::string mutate(const std::string& seed, Random& r)
 {
   try
   {
-    T::Point_set points;
-    T::read_point_set_file(path, points);
-    for(T::Point_set::Index i : points)
+    IO::Point_set points;
+    IO::read_point_set_file(path, points);
+    for(IO::Point_set::Index i : points)
     {
-      const T::Point_3& p = points.point(i);
+      const IO::Point_3& p = points.point(i);
       if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
         std::_Exit(child_non_finite);
     }
     std::fflush(nullptr);
     std::_Exit(child_valid);
   }
-  catch(const T::Io_error& e)
+  catch(const IO::Io_error& e)
   {
     const std::string m = e.what();
     std::_Exit(m.empty() || m.find('\n') != std::string::npos ? child_bad_message : child_clean_error);
@@ -482,8 +482,8 @@ int read_one(const std::string& path)
 {
   try
   {
-    T::Point_set points;
-    T::read_point_set_file(path, points);
+    IO::Point_set points;
+    IO::read_point_set_file(path, points);
     std::cout << "ok " << points.size() << " points" << std::endl;
     return 0;
   }

@@ -4,9 +4,9 @@
 // Unit tests of the tool's parts that do not run the algorithm: file formats and property
 // preservation, atomic writing, option parsing, progress output. Usage: test_tool_units WORKDIR
 
-#include "options.h"
-#include "point_set_io.h"
-#include "progress.h"
+#include <nonlocal_smooth_tool/options.h>
+#include <nonlocal_smooth_tool/io.h>
+#include <nonlocal_smooth_tool/progress.h>
 #include "test_support.h"
 
 #include <cmath>
@@ -560,15 +560,26 @@ void test_atomic_write()
   catch(const T::Io_error&) { thrown = true; }
   NL_CHECK(thrown);
 
-  // Cancelled after writing: the old file keeps its content, no temporary file stays.
+  // Cancelled after writing: the old file keeps its content, no temporary file stays. While it
+  // exists, the temporary file is recorded in the registry given, and only then.
   write_text(d + "/old.ply", "precious");
+  T::Temporary_file_registry registry;
+  std::string recorded;
   thrown = false;
-  try { T::write_point_set_file_atomically(d + "/old.ply", ps, T::File_format::PLY, true, "", [] { return true; }); }
+  try
+  {
+    T::write_point_set_file_atomically(d + "/old.ply", ps, T::File_format::PLY, true, "", [&] {
+      if(registry.path() && ::access(registry.path(), F_OK) == 0)
+        recorded = registry.path();
+      return true;
+    }, &registry);
+  }
   catch(const T::Write_cancelled&) { thrown = true; }
   NL_CHECK(thrown);
+  NL_CHECK(recorded.compare(0, d.size() + 10, d + "/.old.ply.") == 0);
   NL_CHECK(read_text(d + "/old.ply") == "precious");
   NL_CHECK(list_dir(d).size() == 2);
-  NL_CHECK(T::temporary_file_being_written()[0] == '\0');
+  NL_CHECK(registry.path() == nullptr);
 
   // Success replaces the file and keeps its permissions.
   ::chmod((d + "/old.ply").c_str(), 0640);

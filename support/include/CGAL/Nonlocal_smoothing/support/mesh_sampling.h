@@ -55,7 +55,10 @@ inline Surface_mesh read_mesh(const std::string& path)
 /// `use_random_uniform_sampling(true)` does, with one difference: in CGAL 5.5 its
 /// `random_seed` only drives the choice of the triangle, the point inside the triangle is drawn
 /// from `CGAL::get_default_random()` (Generic_random_point_generator.h), so two calls with the
-/// same seed differ. Here one seeded `CGAL::Random` drives both.
+/// same seed differ. Here one seeded `CGAL::Random` drives both. Kept on every CGAL version, fixed
+/// upstream or not (none found; https://github.com/CGAL/cgal/issues/6067 asked for the seed): the
+/// samples must stay the same points everywhere, as the committed benchmark results and the tests'
+/// thresholds were made on them.
 inline std::vector<Point_3> sample_mesh(const Surface_mesh& mesh, std::size_t n, unsigned int seed)
 {
   if(faces(mesh).empty())

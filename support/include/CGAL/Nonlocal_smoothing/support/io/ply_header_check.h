@@ -10,9 +10,14 @@
 // that passes these checks is one on which CGAL's reader allocates no more than the file justifies
 // and fails, if it fails, only on the data (truncation, a value that is not a number), silently.
 // Used by point_set_io.cpp only.
+//
+// Known in CGAL 5.5.1; no upstream fix found (upstream's read_ply_points.h and
+// Point_set_3/IO/PLY.h, as far as found, still build a verbose PLY_reader). The checks stay on every CGAL
+// version regardless: they are what makes a damaged file an error that names the file and the
+// header line, the messages the tool promises; on upgrade, recheck which of them CGAL still needs.
 
-#ifndef CGAL_NONLOCAL_SMOOTH_TOOL_PLY_HEADER_CHECK_H
-#define CGAL_NONLOCAL_SMOOTH_TOOL_PLY_HEADER_CHECK_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_SUPPORT_IO_PLY_HEADER_CHECK_H
+#define CGAL_NONLOCAL_SMOOTHING_SUPPORT_IO_PLY_HEADER_CHECK_H
 
 #include <algorithm>
 #include <cstdint>
@@ -22,7 +27,10 @@
 #include <string>
 #include <vector>
 
-namespace nonlocal_smooth_tool {
+namespace CGAL {
+namespace Nonlocal_smoothing {
+namespace support {
+namespace io {
 namespace ply_check {
 
 struct Property
@@ -327,6 +335,9 @@ inline void check_list_lengths(const Header& h, std::istream& in, std::uint64_t 
 }
 
 } // namespace ply_check
-} // namespace nonlocal_smooth_tool
+} // namespace io
+} // namespace support
+} // namespace Nonlocal_smoothing
+} // namespace CGAL
 
-#endif // CGAL_NONLOCAL_SMOOTH_TOOL_PLY_HEADER_CHECK_H
+#endif // CGAL_NONLOCAL_SMOOTHING_SUPPORT_IO_PLY_HEADER_CHECK_H

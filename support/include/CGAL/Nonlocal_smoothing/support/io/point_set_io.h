@@ -1,32 +1,28 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_NONLOCAL_SMOOTH_TOOL_POINT_SET_IO_H
-#define CGAL_NONLOCAL_SMOOTH_TOOL_POINT_SET_IO_H
+// Point sets read from and written to PLY, XYZ, PWN and OFF files with CGAL's readers and
+// writers, after the checks that CGAL 5.5's readers need on untrusted input. Every function may be
+// called from several threads at once on different files.
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Point_set_3.h>
+#ifndef CGAL_NONLOCAL_SMOOTHING_SUPPORT_IO_POINT_SET_IO_H
+#define CGAL_NONLOCAL_SMOOTHING_SUPPORT_IO_POINT_SET_IO_H
+
+#include <CGAL/Nonlocal_smoothing/support/io/atomic_file.h>
+#include <CGAL/Nonlocal_smoothing/support/io/io_error.h>
+#include <CGAL/Nonlocal_smoothing/support/io/point_set.h>
 
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace nonlocal_smooth_tool {
-
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point_3 = Kernel::Point_3;
-using Vector_3 = Kernel::Vector_3;
-using Point_set = CGAL::Point_set_3<Point_3, Vector_3>;
-
-// A file that cannot be read, parsed or written: the tool prints the message and exits with code 1.
-struct Io_error : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
+namespace CGAL {
+namespace Nonlocal_smoothing {
+namespace support {
+namespace io {
 
 enum class File_format { PLY, XYZ, PWN, OFF };
 
@@ -61,20 +57,12 @@ std::vector<std::string> properties_not_storable(const Point_set& points, File_f
 bool write_point_set_stream(std::ostream& os, const Point_set& points, File_format format,
                             bool ply_binary, const std::string& ply_comments);
 
-// Writes to a temporary file in the directory of `path`, then renames it onto `path`, so `path`
-// either keeps its old content or gets the complete new one. When `path` is a symbolic link (even
-// a dangling one), the file it points to is written that way and the link stays. Throws Io_error on failure, after
-// removing the temporary file. If `cancelled` returns true once the file is written, the temporary
-// file is removed and Write_cancelled is thrown instead of renaming.
-struct Write_cancelled {};
+// Writes `points` to `path` as write_point_set_stream() does, through write_file_atomically()
+// (atomic_file.h): `path` keeps its old content or gets the complete new one.
 void write_point_set_file_atomically(const std::string& path, const Point_set& points, File_format format,
                                      bool ply_binary, const std::string& ply_comments,
-                                     const std::function<bool()>& cancelled = {});
-
-// Writes to `path` as write_point_set_file_atomically() does, the content coming from `write`
-// (false: the stream failed).
-void write_file_atomically(const std::string& path, const std::function<bool(std::ostream&)>& write,
-                           const std::function<bool()>& cancelled = {});
+                                     const std::function<bool()>& cancelled = {},
+                                     Temporary_file_registry* registry = nullptr);
 
 // A PLY file read point by point, for clouds that need not fit in memory: the header is checked as
 // read_point_set_file() checks it, and for_each_point() streams the vertices' x, y, z through
@@ -101,9 +89,9 @@ private:
   std::vector<std::string> m_other;
 };
 
-// The temporary file being written, or empty: lets a signal handler remove it.
-const char* temporary_file_being_written();
+} // namespace io
+} // namespace support
+} // namespace Nonlocal_smoothing
+} // namespace CGAL
 
-} // namespace nonlocal_smooth_tool
-
-#endif // CGAL_NONLOCAL_SMOOTH_TOOL_POINT_SET_IO_H
+#endif // CGAL_NONLOCAL_SMOOTHING_SUPPORT_IO_POINT_SET_IO_H

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#include "tile_files.h"
+#include <CGAL/Nonlocal_smoothing/support/io/tile_files.h>
 
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/write_ply_points.h>
@@ -19,11 +19,14 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-namespace nonlocal_smooth_tool {
+namespace CGAL {
+namespace Nonlocal_smoothing {
+namespace support {
+namespace io {
 
 namespace {
 
-using CGAL::Nonlocal_smoothing::Tiling;
+using Nonlocal_smoothing::Tiling;
 
 std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
 
@@ -184,7 +187,7 @@ Tile_plan plan_tiles(const std::string& input, const std::string& dir, const Til
 }
 
 void assemble_tiles(const std::string& dir, const Tile_plan& plan, const std::string& output, bool binary,
-                    const std::function<bool()>& cancelled)
+                    const std::function<bool()>& cancelled, Temporary_file_registry* registry)
 {
   // The result files' positions at their input indices, then the output streamed from there.
   const std::string smoothed_path = dir + "/smoothed.bin";
@@ -221,7 +224,10 @@ void assemble_tiles(const std::string& dir, const Tile_plan& plan, const std::st
     os.precision(17);
     return CGAL::IO::write_PLY_with_properties(os, boost::counting_range(std::uint64_t(0), plan.points),
                                                CGAL::IO::make_ply_point_writer(map)) && map.good();
-  }, cancelled);
+  }, cancelled, registry);
 }
 
-} // namespace nonlocal_smooth_tool
+} // namespace io
+} // namespace support
+} // namespace Nonlocal_smoothing
+} // namespace CGAL

@@ -4,7 +4,7 @@
 #ifndef CGAL_NONLOCAL_SMOOTH_TOOL_SMOOTH_H
 #define CGAL_NONLOCAL_SMOOTH_TOOL_SMOOTH_H
 
-#include "point_set_io.h"
+#include <CGAL/Nonlocal_smoothing/support/io/point_set.h>
 
 #include <CGAL/Nonlocal_smoothing/statistics.h>
 #include <CGAL/Nonlocal_smoothing/internal/tile_settings.h>
@@ -15,8 +15,13 @@
 #include <functional>
 #include <vector>
 
+// The smoothing of the tool's command line: declared here, defined by each program that links the
+// command line (nonlocal_command_line), with its own instantiations of the algorithm (the tool's
+// smooth_sequential.cpp and smooth_parallel.cpp, the Python module's tool_smoothing.cpp).
 namespace nonlocal_smooth_tool {
 
+using CGAL::Nonlocal_smoothing::support::io::Point_3;
+using CGAL::Nonlocal_smoothing::support::io::Point_set;
 using Smoothing_options = CGAL::Nonlocal_smoothing::support::Smoothing_options;
 
 // Runs the filter on the points of `points` with `options` (sequentially, or in parallel with at

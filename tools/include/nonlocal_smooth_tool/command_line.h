@@ -4,7 +4,8 @@
 #ifndef CGAL_NONLOCAL_SMOOTH_TOOL_COMMAND_LINE_H
 #define CGAL_NONLOCAL_SMOOTH_TOOL_COMMAND_LINE_H
 
-#include "progress.h"
+#include <nonlocal_smooth_tool/io.h>
+#include <nonlocal_smooth_tool/progress.h>
 
 #include <functional>
 #include <iostream>
@@ -30,6 +31,9 @@ struct Front_end
   std::function<bool()> interrupt_requested;
   // Called once the arguments are checked, before the input is read (may be empty).
   std::function<void()> install_interrupt_handler;
+  // Where the run records its temporary output file while it exists, for the front end's signal
+  // handler (the tool's); null: not recorded (the Python module, which handles no signal itself).
+  Temporary_file_registry* temporary_files = nullptr;
 };
 
 // Runs `nonlocal_smooth ARGS...` (see usage_text()): reads INPUT, smooths, writes OUTPUT atomically

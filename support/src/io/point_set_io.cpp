@@ -1,8 +1,8 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#include "point_set_io.h"
-#include "ply_header_check.h"
+#include <CGAL/Nonlocal_smoothing/support/io/point_set_io.h>
+#include <CGAL/Nonlocal_smoothing/support/io/ply_header_check.h>
 
 #include <CGAL/IO/OFF/File_scanner_OFF.h>
 #include <CGAL/IO/PLY.h>
@@ -26,13 +26,15 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 
-#include <fcntl.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
-namespace nonlocal_smooth_tool {
+namespace CGAL {
+namespace Nonlocal_smoothing {
+namespace support {
+namespace io {
 namespace {
 
 // The output iterator's function of Ply_point_stream::for_each_point(): a named type, so that CGAL's
@@ -70,6 +72,8 @@ std::ifstream open_input(const std::string& path, std::uint64_t& size)
 }
 
 // Editors on Windows start UTF-8 text with a byte order mark, which no reader expects: skip it.
+// Kept on every CGAL version (CGAL 5.5's readers and upstream's take the mark for data; skipping it
+// first is harmless to a reader that would skip it itself).
 void skip_utf8_bom(std::istream& in)
 {
   char bom[3] = {0, 0, 0};
@@ -100,12 +104,17 @@ void check_finite(const std::string& path, const Point_set& points)
   }
 }
 
-// CGAL's point readers say why they stopped on std::cerr only: the message goes into the error.
+// CGAL's read_XYZ() says why it stopped on std::cerr only, always (in 5.5 it takes no verbose
+// parameter; upstream's reader still writes there), and that message goes into the error. The
+// only reader whose message is captured: CGAL's other readers print nothing once this library's
+// checks have passed. Swapping std::cerr's buffer is process-wide, hence the mutex.
 class Cerr_capture
 {
 public:
-  Cerr_capture() : m_old(std::cerr.rdbuf(m_text.rdbuf())) {}
+  Cerr_capture() : m_lock(mutex()), m_old(std::cerr.rdbuf(m_text.rdbuf())) {}
   ~Cerr_capture() { std::cerr.rdbuf(m_old); }
+  Cerr_capture(const Cerr_capture&) = delete;
+  Cerr_capture& operator=(const Cerr_capture&) = delete;
   std::string text() const
   {
     std::string t = m_text.str();
@@ -115,6 +124,13 @@ public:
   }
 
 private:
+  static std::mutex& mutex()
+  {
+    static std::mutex m;
+    return m;
+  }
+
+  std::lock_guard<std::mutex> m_lock;
   std::ostringstream m_text;
   std::streambuf* m_old;
 };
@@ -145,8 +161,12 @@ std::size_t values_on_first_point_line(std::istream& in)
 void read_xyz(const std::string& path, const char* format, std::istream& in, Point_set& points, Read_info& info)
 {
   const std::size_t values = values_on_first_point_line(in);
-  // CGAL's reader takes the '\r' of a Windows line end for a value on a blank line: lines are read
-  // through Boost's newline filter.
+  // CGAL 5.5's reader trims spaces only, so it takes the '\r' of a Windows line end for a value on
+  // a blank line: lines are read through Boost's newline filter. Known in 5.5, no upstream fix
+  // found: recheck on upgrade (the filter is harmless to a reader that handles '\r' itself).
+#if CGAL_VERSION_NR > CGAL_VERSION_NUMBER(5, 5, 999)
+#pragma message("CGAL newer than 5.5: recheck whether read_XYZ() still needs the newline filter (point_set_io.cpp)")
+#endif
   boost::iostreams::filtering_istream lines;
   lines.push(boost::iostreams::newline_filter(boost::iostreams::newline::posix));
   lines.push(in);
@@ -167,11 +187,16 @@ void read_xyz(const std::string& path, const char* format, std::istream& in, Poi
 // ---------------------------------------------------------------- OFF
 // CGAL's OFF scanner (every variant of the header, ASCII and binary), vertices and normals only.
 // Faces are not point data and vertex colours are not read: CGAL 5.5's scan_color() indexes past
-// the values of an ASCII line holding fewer colour values than the header implies. Both are
+// the values of an ASCII line holding fewer colour values than the header implies (upstream's
+// Stream_support/include/CGAL/IO/OFF/File_scanner_OFF.h indexes them unchecked still). Both are
 // reported as dropped. Counts the file cannot hold are refused before anything is reserved.
+#if CGAL_VERSION_NR > CGAL_VERSION_NUMBER(5, 5, 999)
+#pragma message("CGAL newer than 5.5: recheck whether File_scanner_OFF::scan_color() checks its values (point_set_io.cpp)")
+#endif
 // CGAL 5.5's OFF header reader doubles the edge count in an int (a signed overflow, undefined
 // behaviour, for counts beyond 2^30 in magnitude). The count is not point data: one that large is
-// refused before the header reaches CGAL.
+// refused before the header reaches CGAL. Kept on every CGAL version: no point file needs such a
+// count, and the refusal is the tool's message.
 void check_off_edge_count(const std::string& path, std::istream& in)
 {
   const std::streamoff start = in.tellg();
@@ -329,27 +354,6 @@ std::vector<std::string> extra_properties(const Point_set& points)
   return names;
 }
 
-char g_temporary_path[4096] = {0};
-
-// The file that `path` names once symbolic links are followed, existing or not (a dangling link
-// names the file it would create). Throws Io_error on a loop.
-std::string link_target(std::string path)
-{
-  for(int hops = 0; hops < 40; ++hops)
-  {
-    struct stat st;
-    if(::lstat(path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode))
-      return path;
-    std::vector<char> buffer(std::size_t(st.st_size > 0 ? st.st_size : 255) + 1);
-    const ssize_t n = ::readlink(path.c_str(), buffer.data(), buffer.size());
-    if(n < 0 || std::size_t(n) >= buffer.size())
-      throw Io_error("cannot write " + in_quotes(path) + ": cannot read the symbolic link");
-    const std::string target(buffer.data(), std::size_t(n));
-    const std::size_t slash = path.find_last_of('/');
-    path = target[0] == '/' || slash == std::string::npos ? target : path.substr(0, slash + 1) + target;
-  }
-  throw Io_error("cannot write " + in_quotes(path) + ": too many levels of symbolic links");
-}
 
 } // namespace
 
@@ -438,9 +442,14 @@ bool write_point_set_stream(std::ostream& os, const Point_set& points, File_form
       break;
     case File_format::XYZ:
     case File_format::PWN:
-      // CGAL 5.5's write_XYZ() of a Point_set_3 without normals reads its missing normal map
-      // (a null dereference): such a set is written as the range of its points.
+#if CGAL_VERSION_NR < CGAL_VERSION_NUMBER(5, 6, 0)
+      // CGAL 5.5's write_XYZ() of a Point_set_3 without normals reads its missing normal map (a
+      // null dereference; fixed by https://github.com/CGAL/cgal/pull/6984, merged after 5.5.1):
+      // such a set is written as the range of its points, the same bytes.
       ok = points.has_normal_map() ? CGAL::IO::write_XYZ(os, points) : CGAL::IO::write_XYZ(os, points.points());
+#else
+      ok = CGAL::IO::write_XYZ(os, points);
+#endif
       break;
     case File_format::OFF: ok = CGAL::IO::write_OFF(os, points); break;
   }
@@ -448,101 +457,41 @@ bool write_point_set_stream(std::ostream& os, const Point_set& points, File_form
   return ok && bool(os);
 }
 
-void write_file_atomically(const std::string& link_path, const std::function<bool(std::ostream&)>& write,
-                           const std::function<bool()>& cancelled)
-{
-  // Renaming onto a symbolic link would replace the link: write the file it points to instead.
-  const std::string path = link_target(link_path);
-  const std::size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  if(base.empty())
-    throw Io_error("cannot write " + in_quotes(path) + ": not a file name");
-  std::string temp = dir + "/." + base + ".nonlocal-tmp-XXXXXX";
-  if(temp.size() >= sizeof(g_temporary_path))
-    throw Io_error("cannot write " + in_quotes(path) + ": path too long");
-  std::vector<char> buffer(temp.begin(), temp.end());
-  buffer.push_back('\0');
-  const int fd = ::mkstemp(buffer.data());
-  if(fd < 0)
-    throw Io_error("cannot write " + in_quotes(path) + ": " + std::strerror(errno));
-  temp = buffer.data();
-  std::strcpy(g_temporary_path, temp.c_str());
-  auto fail = [&](const std::string& why) {
-    ::unlink(temp.c_str());
-    g_temporary_path[0] = '\0';
-    throw Io_error("cannot write " + in_quotes(path) + ": " + why);
-  };
-
-  // mkstemp creates the file 0600; give it the mode a plain new file (or the replaced one) would have.
-  struct stat st;
-  mode_t mode;
-  if(::stat(path.c_str(), &st) == 0)
-    mode = st.st_mode & 07777;
-  else
-  {
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    mode = 0666 & ~mask;
-  }
-  ::fchmod(fd, mode);
-  ::close(fd);
-
-  {
-    std::ofstream os(temp, std::ios::binary | std::ios::trunc);
-    if(!os)
-      fail(std::strerror(errno));
-    if(!write(os))
-      fail("write error");
-    os.close();
-    if(!os)
-      fail("write error");
-  }
-  const int sync_fd = ::open(temp.c_str(), O_RDONLY);
-  if(sync_fd < 0 || ::fsync(sync_fd) != 0)
-  {
-    const std::string why = std::strerror(errno);
-    if(sync_fd >= 0)
-      ::close(sync_fd);
-    fail(why);
-  }
-  ::close(sync_fd);
-  if(cancelled && cancelled())
-  {
-    ::unlink(temp.c_str());
-    g_temporary_path[0] = '\0';
-    throw Write_cancelled();
-  }
-  if(::rename(temp.c_str(), path.c_str()) != 0)
-    fail(std::strerror(errno));
-  g_temporary_path[0] = '\0';
-}
-
 void write_point_set_file_atomically(const std::string& path, const Point_set& points, File_format format,
                                      bool ply_binary, const std::string& ply_comments,
-                                     const std::function<bool()>& cancelled)
+                                     const std::function<bool()>& cancelled, Temporary_file_registry* registry)
 {
   write_file_atomically(path, [&](std::ostream& os) {
     return write_point_set_stream(os, points, format, ply_binary, ply_comments);
-  }, cancelled);
+  }, cancelled, registry);
 }
 
-Ply_point_stream::Ply_point_stream(const std::string& path) : m_path(path)
+namespace {
+
+// The checks of read_ply() on the PLY file `path`, open in `in` at its start.
+ply_check::Header checked_ply_header(const std::string& path, std::istream& in, std::uint64_t file_size)
 {
-  std::uint64_t file_size = 0;
-  std::ifstream in = open_input(path, file_size);
-  ply_check::Header h;
   try
   {
-    h = ply_check::read_header(in);
+    const ply_check::Header h = ply_check::read_header(in);
     ply_check::check_counts(h, bytes_left(in, file_size));
     if(ply_check::has_long_lists(h))
       ply_check::check_list_lengths(h, in, file_size);
+    return h;
   }
   catch(const ply_check::Error& e)
   {
     malformed(path, "PLY", e.what);
   }
+}
+
+} // namespace
+
+Ply_point_stream::Ply_point_stream(const std::string& path) : m_path(path)
+{
+  std::uint64_t file_size = 0;
+  std::ifstream in = open_input(path, file_size);
+  const ply_check::Header h = checked_ply_header(path, in, file_size);
   m_size = h.vertex_count;
   m_binary = h.binary;
   for(const ply_check::Element& e : h.elements)
@@ -556,24 +505,35 @@ Ply_point_stream::Ply_point_stream(const std::string& path) : m_path(path)
   }
 }
 
-} // namespace nonlocal_smooth_tool
+} // namespace io
+} // namespace support
+} // namespace Nonlocal_smoothing
+} // namespace CGAL
 
 // CGAL's PLY reader builds a value of its output iterator's value type, which a function output
 // iterator does not declare.
 namespace CGAL {
 template <>
-struct value_type_traits<boost::iterators::function_output_iterator<nonlocal_smooth_tool::Point_visitor>>
+struct value_type_traits<boost::iterators::function_output_iterator<Nonlocal_smoothing::support::io::Point_visitor>>
 {
-  typedef nonlocal_smooth_tool::Point_3 type;
+  typedef Nonlocal_smoothing::support::io::Point_3 type;
 };
-} // namespace CGAL
 
-namespace nonlocal_smooth_tool {
+namespace Nonlocal_smoothing {
+namespace support {
+namespace io {
 
 void Ply_point_stream::for_each_point(const std::function<void(std::uint64_t, const Point_3&)>& f) const
 {
   std::uint64_t file_size = 0;
   std::ifstream in = open_input(m_path, file_size);
+  // Checked again on every pass, so that CGAL's reader, which prints to std::cerr on a header it
+  // cannot parse, never sees one, even if the file was replaced since.
+  const ply_check::Header h = checked_ply_header(m_path, in, file_size);
+  if(h.vertex_count != m_size || h.binary != m_binary)
+    throw Io_error("cannot read " + in_quotes(m_path) + ": the file changed while it was read");
+  in.clear();
+  in.seekg(0);
   CGAL::IO::set_mode(in, m_binary ? CGAL::IO::BINARY : CGAL::IO::ASCII);
   std::uint64_t i = 0;
   const Point_visitor visit{[&](const Point_3& p) {
@@ -581,7 +541,6 @@ void Ply_point_stream::for_each_point(const std::function<void(std::uint64_t, co
       throw Io_error("cannot read " + in_quotes(m_path) + ": point " + std::to_string(i) + " has a non-finite coordinate");
     f(i++, p);
   }};
-  Cerr_capture quiet;
   const bool read = CGAL::IO::read_PLY_with_properties(in, boost::make_function_output_iterator(visit),
                                                        CGAL::IO::make_ply_point_reader(CGAL::Identity_property_map<Point_3>()));
   if(i < m_size)
@@ -592,6 +551,7 @@ void Ply_point_stream::for_each_point(const std::function<void(std::uint64_t, co
                                       : "truncated data or a value that is not a finite number after the vertices");
 }
 
-const char* temporary_file_being_written() { return g_temporary_path; }
-
-} // namespace nonlocal_smooth_tool
+} // namespace io
+} // namespace support
+} // namespace Nonlocal_smoothing
+} // namespace CGAL

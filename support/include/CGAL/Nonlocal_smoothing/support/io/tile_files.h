@@ -1,10 +1,10 @@
 // Copyright (c) 2026 CGAL Non-local Smoothing contributors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
-#ifndef CGAL_NONLOCAL_SMOOTH_TOOL_TILE_FILES_H
-#define CGAL_NONLOCAL_SMOOTH_TOOL_TILE_FILES_H
+#ifndef CGAL_NONLOCAL_SMOOTHING_SUPPORT_IO_TILE_FILES_H
+#define CGAL_NONLOCAL_SMOOTHING_SUPPORT_IO_TILE_FILES_H
 
-#include "point_set_io.h"
+#include <CGAL/Nonlocal_smoothing/support/io/point_set_io.h>
 
 #include <CGAL/Nonlocal_smoothing/internal/tile_settings.h>
 
@@ -26,7 +26,10 @@
 // Tile file: entries of 32 bytes, in input order: the point's input index (bit 63 set for a core
 // point) and its x, y, z as doubles, little-endian. Result file: the same entries for the core
 // points only, in input order, with the smoothed coordinates.
-namespace nonlocal_smooth_tool {
+namespace CGAL {
+namespace Nonlocal_smoothing {
+namespace support {
+namespace io {
 
 struct Tile_entry
 {
@@ -80,8 +83,11 @@ Tile_plan plan_tiles(const std::string& input, const std::string& dir, const Til
 // ASCII), written as write_file_atomically() does. Throws Io_error if a result file is missing or
 // incomplete.
 void assemble_tiles(const std::string& dir, const Tile_plan& plan, const std::string& output, bool binary,
-                      const std::function<bool()>& cancelled = {});
+                    const std::function<bool()>& cancelled = {}, Temporary_file_registry* registry = nullptr);
 
-} // namespace nonlocal_smooth_tool
+} // namespace io
+} // namespace support
+} // namespace Nonlocal_smoothing
+} // namespace CGAL
 
-#endif // CGAL_NONLOCAL_SMOOTH_TOOL_TILE_FILES_H
+#endif // CGAL_NONLOCAL_SMOOTHING_SUPPORT_IO_TILE_FILES_H
