@@ -27,6 +27,7 @@ namespace IO = CGAL::Nonlocal_smoothing::support::io;
 namespace {
 
 constexpr int rounds = 40;
+constexpr int reads_per_round = 50;   // of the malformed files: quick, so that the threads' reads overlap
 
 IO::Point_set make_points(std::size_t n, double shift)
 {
@@ -120,8 +121,11 @@ struct Worker
       IO::Point_set back;
       const IO::Read_info info = IO::read_point_set_file(out, back);
       check(info.format == format && same_points(points, back), "the thread's own points are read back");
-      check(read_error(dir + "/bad.xyz") == xyz_message, "the XYZ reader's message is the thread's own");
-      check(read_error(dir + "/bad.ply") == ply_message, "the PLY header's message");
+      for(int k = 0; k < reads_per_round; ++k)
+      {
+        check(read_error(dir + "/bad.xyz") == xyz_message, "the XYZ reader's message is the thread's own");
+        check(read_error(dir + "/bad.ply") == ply_message, "the PLY header's message");
+      }
       if(format == IO::File_format::PLY)
       {
         const IO::Ply_point_stream stream(out);
