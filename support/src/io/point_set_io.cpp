@@ -72,8 +72,8 @@ std::ifstream open_input(const std::string& path, std::uint64_t& size)
 }
 
 // Editors on Windows start UTF-8 text with a byte order mark, which no reader expects: skip it.
-// Kept on every CGAL version (CGAL 5.5's readers and upstream's take the mark for data; skipping it
-// first is harmless to a reader that would skip it itself).
+// Kept on every CGAL version: CGAL 5.5's readers take the mark for data, and skipping it first is
+// harmless to a reader that would skip it itself.
 void skip_utf8_bom(std::istream& in)
 {
   char bom[3] = {0, 0, 0};
@@ -105,7 +105,7 @@ void check_finite(const std::string& path, const Point_set& points)
 }
 
 // CGAL's read_XYZ() says why it stopped on std::cerr only, always (in 5.5 it takes no verbose
-// parameter; upstream's reader still writes there), and that message goes into the error. The
+// parameter, nor in the upstream versions found), and that message goes into the error. The
 // only reader whose message is captured: CGAL's other readers print nothing once this library's
 // checks have passed. Swapping std::cerr's buffer is process-wide, hence the mutex.
 class Cerr_capture
@@ -164,7 +164,7 @@ void read_xyz(const std::string& path, const char* format, std::istream& in, Poi
   // CGAL 5.5's reader trims spaces only, so it takes the '\r' of a Windows line end for a value on
   // a blank line: lines are read through Boost's newline filter. Known in 5.5, no upstream fix
   // found: recheck on upgrade (the filter is harmless to a reader that handles '\r' itself).
-#if CGAL_VERSION_NR > CGAL_VERSION_NUMBER(5, 5, 999)
+#if CGAL_VERSION_NR >= CGAL_VERSION_NUMBER(5, 6, 0)
 #pragma message("CGAL newer than 5.5: recheck whether read_XYZ() still needs the newline filter (point_set_io.cpp)")
 #endif
   boost::iostreams::filtering_istream lines;
@@ -190,7 +190,7 @@ void read_xyz(const std::string& path, const char* format, std::istream& in, Poi
 // the values of an ASCII line holding fewer colour values than the header implies (upstream's
 // Stream_support/include/CGAL/IO/OFF/File_scanner_OFF.h indexes them unchecked still). Both are
 // reported as dropped. Counts the file cannot hold are refused before anything is reserved.
-#if CGAL_VERSION_NR > CGAL_VERSION_NUMBER(5, 5, 999)
+#if CGAL_VERSION_NR >= CGAL_VERSION_NUMBER(5, 6, 0)
 #pragma message("CGAL newer than 5.5: recheck whether File_scanner_OFF::scan_color() checks its values (point_set_io.cpp)")
 #endif
 // CGAL 5.5's OFF header reader doubles the edge count in an int (a signed overflow, undefined
