@@ -1,6 +1,6 @@
 // Noise level from quadric residuals: a noisy sampled sphere gives back the noise's standard
 // deviation; a noise-free one gives ~0; the lower decile reads the median of single-sheet fits
-// among fits across walls; descriptor normalisation divides by sigma / sqrt(count).
+// among fits across walls and among fits that read no noise; descriptor normalisation divides by sigma / sqrt(count).
 #include <CGAL/Nonlocal_smoothing/internal/normal_noise_estimation.h>
 #include <CGAL/Nonlocal_smoothing/internal/oriented_frames.h>
 #include <CGAL/Nonlocal_smoothing/internal/patches.h>
@@ -73,11 +73,12 @@ int main()
   {
     auto wilson_hilferty = [](double d, double z) { return std::pow(1. - 2. / (9. * d) + z * std::sqrt(2. / (9. * d)), 1.5); };
     const double z10 = -1.2815515655446004;
+    // 100 ... 109, shuffled; rank 1 is 101 (ten fits: none is below the floor, 0.83 of the median)
     std::vector<NL::Height_fit> fits(10);
     for(std::size_t i = 0; i < 10; ++i)
-      fits[(i * 7) % 10].rms_residual = double(i + 1); // 1 ... 10, shuffled; rank 1 is 2
+      fits[(i * 7) % 10].rms_residual = double(100 + i);
     NL_CHECK_NEAR(NL::estimate_single_sheet_median_noise(fits, 26),
-                  2. * wilson_hilferty(20., 0.) / wilson_hilferty(20., z10), 1e-12);
+                  101. * wilson_hilferty(20., 0.) / wilson_hilferty(20., z10), 1e-12);
     NL_CHECK_NEAR(NL::estimate_single_sheet_median_noise(fits, 6), NL::estimate_normal_noise(fits), 0.);
     NL_CHECK(NL::estimate_single_sheet_median_noise(std::vector<NL::Height_fit>(), 26) == 0.);
 
@@ -118,6 +119,25 @@ int main()
     NL_CHECK_NEAR(mixed_single, expected, 1e-15);
     NL_CHECK(std::abs(mixed_single / median - 1.) < 0.06);
     NL_CHECK(NL::estimate_normal_noise(mixed) / median - 1. > 0.07);
+
+    // Fits that read no noise (a patch of one scan line lies in the plane of its rays): with 20% of
+    // the fits at 1e-9 of the noise the plain decile would read them; the floor leaves them out and
+    // the decile is that of the others, rank 0.1 x 16,000 among them.
+    std::vector<NL::Height_fit> lines = clean;
+    for(std::size_t i = 0; i < n; i += 5)
+      lines[i].rms_residual = 1e-11 * double(1 + i % 7);
+    std::vector<double> noisy; // the fits that read the noise
+    for(std::size_t i = 0; i < n; ++i)
+      if(i % 5 != 0)
+        noisy.push_back(clean[i].rms_residual);
+    std::sort(noisy.begin(), noisy.end());
+    const double expected_lines =
+      noisy[std::size_t(0.1 * double(noisy.size()))] * wilson_hilferty(20., 0.) / wilson_hilferty(20., z10);
+    const double lines_single = NL::estimate_single_sheet_median_noise(lines, d + 6);
+    std::cout << "20% reading no noise: median " << NL::estimate_normal_noise(lines) << ", from the lower decile "
+              << lines_single << " (expected " << expected_lines << ")" << std::endl;
+    NL_CHECK_NEAR(lines_single, expected_lines, 1e-15);
+    NL_CHECK(std::abs(lines_single / median - 1.) < 0.02);
   }
 
   // normalisation: component k scaled by sqrt(median count behind k) / sigma, the ring's count for

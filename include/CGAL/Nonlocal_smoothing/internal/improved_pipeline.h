@@ -158,8 +158,9 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
   const double sigma = estimate_normal_noise(fits);
   const double r0 = median_radius(fits);
   // The damping's reference is the fits' noise, read on the fits that lie on one sheet (the moves it
-  // judges are those of the fits across walls): without a noise reading (noise-free or degenerate
-  // data) there is none, and the moves stay as they are.
+  // judges are those of the fits across walls) and read noise at all (not those of a patch of one
+  // scan line, whose points share the plane of their rays): without a noise reading (noise-free or
+  // degenerate data) there is none, and the moves stay as they are.
   const double damping_sigma =
     settings.move_damping.active() ? estimate_single_sheet_median_noise(fits, (unsigned int)(patches.stride)) : 0.;
   std::vector<Height_ring_descriptor> descriptors;

@@ -50,6 +50,18 @@ inline double estimate_normal_noise_small_patches(const std::vector<Height_fit>&
   return median * std::pow(1. - 2. / (9. * d), -1.5);
 }
 
+// The standard normal quantile z < 0 of the lower-tail probability 1 / n, from the tail's
+// asymptotic form Phi(z) ~ phi(z) / |z|: z^2 = 2 L - ln L - ln(4 pi), L = ln n; 0.6% short of the
+// exact value at n = 10^4, 1% at 10^3, 2.4% at 100 (Boost.Math's quantile() returns NaN under
+// -frounding-math, which CGAL requires). 0 where n is too small for the form (below 3).
+inline double normal_quantile_of_one_in(double n)
+{
+  const double L = std::log(n);
+  if(!(L > 1.))
+    return 0.;
+  return -std::sqrt((std::max)(0., 2. * L - std::log(L) - std::log(4. * 3.14159265358979323846)));
+}
+
 // The noise that the median of single-sheet fits would read, taken from the lower decile of the
 // fits of `k` points: patches that reach across a thin wall or a fine crease hold the shape in their
 // residuals, and on shapes made mostly of such parts they lift the median (by 15% and 27% on PU-Net
@@ -57,6 +69,20 @@ inline double estimate_normal_noise_small_patches(const std::vector<Height_fit>&
 // that lie on one sheet. The decile is scaled by the ratio of the median to the lower decile of
 // sigma sqrt(chi^2_d / d), d = k - 6 (Wilson-Hilferty, as above), so that where the fits lie on one
 // sheet the result is their median (within 4% on the other PU-Net shapes, before any smoothing).
+//
+// The decile is read on the fits that read noise at all. A fit reads the noise along its own
+// normal only, and a patch whose points share a plane whatever the noise reads nothing: a small
+// patch of a scan can hold little more than one scan line, whose points lie in the plane of their
+// rays, so that its PCA normal is that plane's (across the line) and its residual near zero (the
+// decile read 4e-4 of the median on CGAL's fandisk scanned at 0.5% range noise, and every move was
+// damped to nothing; doc/design_notes.md, "Scans"). Among n fits of pure noise of the median's
+// level fewer than one is expected below the 1/n quantile of sigma sqrt(chi^2_d / d); the fits below
+// it are left out, and the decile is that of the others. At n = 10,000 the floor is 0.13 of the
+// median for d = 6, 0.51 for d = 24 and 0.63 for d = 44, where the decile is 0.64, 0.82 and 0.87
+// of it: fits of one noise, and those of a thin wall, whose median the other side lifts, keep their
+// decile. The floor assumes the fits of one noise; in the second iteration the residuals of the
+// smoothed cloud spread more, some of its lowest fits fall below it and the reference rises a
+// little (PU-Net at 10k and 2%: P2M +0.4% in the mean, +3.3% on focal-octa).
 inline double estimate_single_sheet_median_noise(const std::vector<Height_fit>& fits, unsigned int k)
 {
   if(fits.empty())
@@ -64,17 +90,27 @@ inline double estimate_single_sheet_median_noise(const std::vector<Height_fit>& 
   const double d = double(k) - 6.;
   if(!(d >= 1.))
     return estimate_normal_noise(fits);
-  // The standard normal quantile of the lower decile (a constant: Boost.Math's quantile() returns
-  // NaN under -frounding-math, which CGAL requires).
+  // The standard normal quantile of the lower decile (a constant, as above).
   constexpr double decile = 0.1, decile_z = -1.2815515655446004;
-  // sqrt(chi^2_d / d) at the standard normal quantile z: (1 - 2 / (9 d) + z sqrt(2 / (9 d)))^(3/2).
+  // sqrt(chi^2_d / d) at the standard normal quantile z: (1 - 2 / (9 d) + z sqrt(2 / (9 d)))^(3/2),
+  // 0 where the approximation's base is negative (far in the tail of few degrees of freedom).
   auto rms_quantile = [d](double z)
   {
-    const double a = 1. - 2. / (9. * d) + z * std::sqrt(2. / (9. * d));
+    const double a = (std::max)(0., 1. - 2. / (9. * d) + z * std::sqrt(2. / (9. * d)));
     return std::sqrt(a * a * a);
   };
-  const std::size_t q = std::size_t(decile * double(fits.size()));
-  const double lower = streaming_select(fits.size(), q, [&](std::size_t i) { return fits[i].rms_residual; });
+  const std::size_t n = fits.size();
+  auto residual = [&](std::size_t i) { return fits[i].rms_residual; };
+  const double noise_floor =
+    estimate_normal_noise(fits) * rms_quantile(normal_quantile_of_one_in(double(n))) / rms_quantile(0.);
+  std::size_t below = 0;
+  for(const Height_fit& f : fits)
+    if(f.rms_residual < noise_floor)
+      ++below;
+  // The values below the floor are the lowest ranks: the decile of the others is the value of
+  // rank below + decile (n - below) among all.
+  const std::size_t q = (std::min)(n - 1, below + std::size_t(decile * double(n - below)));
+  const double lower = streaming_select(n, q, residual);
   return lower * rms_quantile(0.) / rms_quantile(decile_z);
 }
 
