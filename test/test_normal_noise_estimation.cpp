@@ -138,6 +138,9 @@ int main()
               << lines_single << " (expected " << expected_lines << ")" << std::endl;
     NL_CHECK_NEAR(lines_single, expected_lines, 1e-15);
     NL_CHECK(std::abs(lines_single / median - 1.) < 0.02);
+    // Without the floor (the smoothed cloud's fits) the decile is read on every fit.
+    NL_CHECK(NL::estimate_single_sheet_median_noise(lines, d + 6, false) < 1e-9);
+    NL_CHECK_NEAR(NL::estimate_single_sheet_median_noise(mixed, d + 6, false), mixed_single, 1e-15);
   }
 
   // normalisation: component k scaled by sqrt(median count behind k) / sigma, the ring's count for

@@ -53,6 +53,10 @@ struct Improved_settings
   // Moves larger than the noise explains are shortened (threshold 0: off; the public function
   // switches it off where the fits are plain).
   Move_damping move_damping;
+  // Whether the damping's reference leaves out the fits below the floor of one noise
+  // (`estimate_single_sheet_median_noise()`): on the input's fits (the first iteration), not on
+  // those of the smoothed cloud, whose residuals are not those of one noise.
+  bool damping_floor = true;
   // The wide fits (`adopt_agreeing_wide_fits()`): their patch size, 0 for none, and the test's
   // agreement in standard deviations. With the sheet fits only.
   unsigned int wide_k = 0;
@@ -162,7 +166,9 @@ bool improved_iteration(const std::vector<Eigen::Vector3d>& positions, std::uniq
   // scan line, whose points share the plane of their rays): without a noise reading (noise-free or
   // degenerate data) there is none, and the moves stay as they are.
   const double damping_sigma =
-    settings.move_damping.active() ? estimate_single_sheet_median_noise(fits, (unsigned int)(patches.stride)) : 0.;
+    settings.move_damping.active()
+      ? estimate_single_sheet_median_noise(fits, (unsigned int)(patches.stride), settings.damping_floor)
+      : 0.;
   std::vector<Height_ring_descriptor> descriptors;
   {
     Ring_count_histogram<Height_ring_layout::rings> counts(patches.stride);
@@ -276,7 +282,9 @@ bool improved_pipeline(std::vector<Eigen::Vector3d>& positions, const Improved_s
     if(index == nullptr)
       index.reset(new Neighbor_index(positions));
     const double build = watch.lap();
-    if(!improved_iteration<ConcurrencyTag>(positions, index, settings, progress, updated, peer_count, is,
+    Improved_settings iteration_settings = settings;
+    iteration_settings.damping_floor = it == 0;
+    if(!improved_iteration<ConcurrencyTag>(positions, index, iteration_settings, progress, updated, peer_count, is,
                                            it == 0 ? first_leverage : nullptr))
       return false;
     index.reset();

@@ -80,10 +80,13 @@ inline double normal_quantile_of_one_in(double n)
 // it are left out, and the decile is that of the others. At n = 10,000 the floor is 0.13 of the
 // median for d = 6, 0.51 for d = 24 and 0.63 for d = 44, where the decile is 0.64, 0.82 and 0.87
 // of it: fits of one noise, and those of a thin wall, whose median the other side lifts, keep their
-// decile. The floor assumes the fits of one noise; in the second iteration the residuals of the
-// smoothed cloud spread more, some of its lowest fits fall below it and the reference rises a
-// little (PU-Net at 10k and 2%: P2M +0.4% in the mean, +3.3% on focal-octa).
-inline double estimate_single_sheet_median_noise(const std::vector<Height_fit>& fits, unsigned int k)
+// decile. The floor assumes the fits of one noise, which the input's are: the residuals of a
+// smoothed cloud spread more than chi^2_d (their decile is 0.55-0.98 of their median), its lowest
+// fits fall below the floor and the reference rose on thin shapes (PU-Net pulley at 50k points and
+// 1% noise: P2M +7.5%), so the floor is for the input's fits only (`with_floor`; false reads the
+// decile of every fit).
+inline double estimate_single_sheet_median_noise(const std::vector<Height_fit>& fits, unsigned int k,
+                                                 bool with_floor = true)
 {
   if(fits.empty())
     return 0.;
@@ -102,7 +105,8 @@ inline double estimate_single_sheet_median_noise(const std::vector<Height_fit>& 
   const std::size_t n = fits.size();
   auto residual = [&](std::size_t i) { return fits[i].rms_residual; };
   const double noise_floor =
-    estimate_normal_noise(fits) * rms_quantile(normal_quantile_of_one_in(double(n))) / rms_quantile(0.);
+    with_floor ? estimate_normal_noise(fits) * rms_quantile(normal_quantile_of_one_in(double(n))) / rms_quantile(0.)
+               : 0.;
   std::size_t below = 0;
   for(const Height_fit& f : fits)
     if(f.rms_residual < noise_floor)
