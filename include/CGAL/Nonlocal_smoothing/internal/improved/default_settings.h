@@ -46,7 +46,8 @@ namespace internal {
 //    and shrinkage 0.08 K within [1, 4]; otherwise bandwidth 1 and shrinkage 4.
 // 6. With plain fits, no sheet weights and no damping of the moves; with the sheet fits, moves
 //    beyond 1.5 noise sigmas on a point's 16 nearest points shortened by Wiener's rule
-//    (`Move_damping`).
+//    (`Move_damping`), the noise read on the lower decile of the fits' residuals, in the first
+//    iteration above the 1/n quantile of one noise (`estimate_single_sheet_median_noise()`).
 // The settings that do not depend on the data (tilts, refit, noise core, the test of the wide
 // fits) are `Improved_settings`' own.
 struct Improved_choice
