@@ -40,6 +40,7 @@ if(TARGET CGAL::TBB_support)
 endif()
 
 include(cmake/NonlocalPrecompiledHeaders.cmake)
+include(cmake/NonlocalCompiledPipelines.cmake)
 include(cmake/NonlocalTestGroups.cmake)
 
 include(GNUInstallDirs)

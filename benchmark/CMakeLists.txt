@@ -50,6 +50,8 @@ target_link_libraries(make_noisy_ply PRIVATE nonlocal_io)
 # Not on nonlocal_benchmark_pcl: PCL's headers and flags.
 nonlocal_use_precompiled_headers(nonlocal_benchmark_runners nonlocal_quality_benchmark nonlocal_speed_benchmark
                                  nonlocal_tiled_vs_single make_noisy_ply)
+nonlocal_use_compiled_pipelines(nonlocal_benchmark_runners nonlocal_quality_benchmark nonlocal_speed_benchmark
+                                nonlocal_tiled_vs_single)
 
 if(NONLOCAL_BUILD_TESTS)
   # Quick mode: 3000 points, one model, one noise level; checks the table, finiteness and that the

@@ -6,7 +6,7 @@
 // (median, 99th percentile, 99.9th, largest), and both results' Chamfer and mean point-to-surface
 // distances to the mesh. Defaults: 100000 points, tiles of 25000.
 
-#include <CGAL/nonlocal_position_smooth_point_set_in_tiles.h>
+#include <CGAL/Nonlocal_smoothing/support/compiled_pipelines.h>
 #include <CGAL/Nonlocal_smoothing/support/mesh_sampling.h>
 #include <CGAL/Nonlocal_smoothing/support/metrics.h>
 

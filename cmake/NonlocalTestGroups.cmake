@@ -1,6 +1,7 @@
 # Test programs that hold several unit tests.
 #
-#   nonlocal_add_test_group(<executable> TESTS <test>... [LIBRARIES <library>...] [PREFIX <prefix>])
+#   nonlocal_add_test_group(<executable> TESTS <test>... [LIBRARIES <library>...] [PREFIX <prefix>]
+#                           [COMPILED_PIPELINES])
 #
 # Each <test>.cpp of the current source directory stays a program of its own (its int main(), its
 # file-scope helpers), and each stays a CTest test of its name (<prefix><test>): `<executable>
@@ -11,11 +12,13 @@
 #
 # The generated translation unit includes every header the tests include first, at file scope
 # (guarded by __has_include, for the headers a test includes on some platforms only); the tests'
-# own #include lines then find their headers already included.
+# own #include lines then find their headers already included. With COMPILED_PIPELINES, for tests of
+# the public functions, the prologue ends with the declarations of the pipelines that the program
+# takes from nonlocal_compiled_pipelines (cmake/NonlocalCompiledPipelines.cmake).
 set(_nonlocal_test_group_template ${CMAKE_CURRENT_LIST_DIR}/nonlocal_test_group.cpp.in)
 
 function(nonlocal_add_test_group executable)
-  cmake_parse_arguments(PARSE_ARGV 1 _arg "" "PREFIX" "TESTS;LIBRARIES")
+  cmake_parse_arguments(PARSE_ARGV 1 _arg "COMPILED_PIPELINES" "PREFIX" "TESTS;LIBRARIES")
   set(_includes)
   set(_bodies "")
   set(_entries "")
@@ -37,6 +40,9 @@ function(nonlocal_add_test_group executable)
     string(APPEND _prologue "#if __has_include(${_header})\n#include ${_header}\n#endif\n")
   endforeach()
 
+  if(_arg_COMPILED_PIPELINES)
+    string(APPEND _prologue "#include <CGAL/Nonlocal_smoothing/support/compiled_pipelines.h>\n")
+  endif()
   set(NONLOCAL_GROUP_TESTS "${_names}")
   set(NONLOCAL_GROUP_EXECUTABLE ${executable})
   set(NONLOCAL_GROUP_PROLOGUE "${_prologue}")
@@ -49,6 +55,9 @@ function(nonlocal_add_test_group executable)
   add_executable(${executable} ${_generated})
   target_link_libraries(${executable} PRIVATE CGAL_nonlocal_smoothing ${_arg_LIBRARIES})
   target_include_directories(${executable} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(_arg_COMPILED_PIPELINES)
+    nonlocal_use_compiled_pipelines(${executable})
+  endif()
   foreach(_test ${_arg_TESTS})
     add_test(NAME ${_arg_PREFIX}${_test} COMMAND ${executable} ${_test})
   endforeach()

@@ -33,6 +33,7 @@ target_compile_definitions(nonlocal_smoothing_python PRIVATE NONLOCAL_SMOOTHING_
 
 # Its own precompiled headers: the module is compiled position-independent, with hidden symbols.
 nonlocal_precompile_headers(nonlocal_smoothing_python EXTRA <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h>)
+nonlocal_use_compiled_pipelines(nonlocal_smoothing_python)
 
 set(_python_files __init__.py __init__.pyi __main__.py _command_line.py _core.pyi _open3d.py py.typed tiled.py)
 foreach(_file ${_python_files})

@@ -32,7 +32,7 @@ cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DNONLOCAL_BUILD_EXAMPLES=OFF -DNONLOCAL_BUILD_BENCHMARKS=OFF -DNONLOCAL_BUILD_DEMO_PLUGIN=OFF
 # Only what the run needs: not the header-compilation check (no code to run), the quality test or
 # the main job's helpers. Every other target of the build is a test, the tool or their libraries.
-SKIP='^(all|clean|depend|edit_cache|rebuild_cache|install|install/local|install/strip|list_install_components|test|nonlocal_header_check|test_quality_real_data|make_default_input|evaluate_smoothing|make_noisy_ply|nonlocal_tiled_vs_single)$'
+SKIP='^(all|clean|depend|edit_cache|rebuild_cache|install|install/local|install/strip|list_install_components|test|nonlocal_header_check|nonlocal_tests_quality|make_default_input|evaluate_smoothing|make_noisy_ply|nonlocal_tiled_vs_single)$'
 mapfile -t TARGETS < <(cmake --build "$BUILD" --target help | sed -n 's/^\([^ :/]*\): phony$/\1/p' | grep -v '\.a$' | grep -E -v "$SKIP")
 cmake --build "$BUILD" -j "$JOBS" --target "${TARGETS[@]}"
 echo "sanitizer build done after $(( $(date +%s) - start )) s"

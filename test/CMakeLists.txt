@@ -1,20 +1,19 @@
 # Unit tests (one per stage), whole-filter behaviour tests, the reference cross-check and the
 # quality tests on CGAL's meshes.
-function(nonlocal_add_test name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE CGAL_nonlocal_smoothing ${ARGN})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  nonlocal_use_precompiled_headers(${name})
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "NONLOCAL_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;NONLOCAL_MESH_DIR=${NONLOCAL_MESH_DIR}")
-endfunction()
 
 # The unit tests, one CTest test each, in one program per group of stages
 # (cmake/NonlocalTestGroups.cmake): `nonlocal_tests_<group> <test>` runs the test <test>.cpp.
+# COMPILED_PIPELINES: the tests call the public functions, whose pipelines the program takes from
+# nonlocal_compiled_pipelines.
 function(nonlocal_add_test_group_here executable)
-  nonlocal_add_test_group(${executable} TESTS ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 _arg "COMPILED_PIPELINES" "" "")
+  set(_pipelines)
+  if(_arg_COMPILED_PIPELINES)
+    set(_pipelines COMPILED_PIPELINES)
+  endif()
+  nonlocal_add_test_group(${executable} TESTS ${_arg_UNPARSED_ARGUMENTS} ${_pipelines})
   nonlocal_use_precompiled_headers(${executable})
-  set_tests_properties(${ARGN} PROPERTIES ENVIRONMENT "NONLOCAL_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;NONLOCAL_MESH_DIR=${NONLOCAL_MESH_DIR}")
+  set_tests_properties(${_arg_UNPARSED_ARGUMENTS} PROPERTIES ENVIRONMENT "NONLOCAL_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;NONLOCAL_MESH_DIR=${NONLOCAL_MESH_DIR}")
 endfunction()
 
 # Stages of the paper's filter.
@@ -36,7 +35,7 @@ target_compile_definitions(test_canonical_alignment_portable PRIVATE CGAL_NONLOC
 add_test(NAME test_canonical_alignment_portable COMMAND test_canonical_alignment_portable)
 # Stages of the improved (default) variant: oriented frames, height rings, noise level, update;
 # its scale from the data, its sheet-following fits and their wide fits.
-nonlocal_add_test_group_here(nonlocal_tests_improved_stages
+nonlocal_add_test_group_here(nonlocal_tests_improved_stages COMPILED_PIPELINES
   test_oriented_frames
   test_height_ring_descriptor
   test_normal_noise_estimation
@@ -58,7 +57,7 @@ nonlocal_add_test_group_here(nonlocal_tests_shared_stages
   test_point_loop
   test_freed_memory)
 # The public function: its parameters, its results, its runs in tiles.
-nonlocal_add_test_group_here(nonlocal_tests_public_function
+nonlocal_add_test_group_here(nonlocal_tests_public_function COMPILED_PIPELINES
   test_named_parameters
   test_variant_parameters
   test_nonlocal_smoothing
@@ -66,13 +65,14 @@ nonlocal_add_test_group_here(nonlocal_tests_public_function
   test_tiled_smoothing
   test_sequential_equals_parallel)
 # The public function against the reference implementation, on hostile and thin inputs.
-nonlocal_add_test_group_here(nonlocal_tests_public_inputs
+nonlocal_add_test_group_here(nonlocal_tests_public_inputs COMPILED_PIPELINES
   test_reference_crosscheck
   test_hostile_input
   test_thin_structures)
 set_tests_properties(test_sequential_equals_parallel PROPERTIES SKIP_RETURN_CODE 77)
 if(TARGET nonlocal_support)
-  nonlocal_add_test(test_quality_real_data nonlocal_support)
+  nonlocal_add_test_group_here(nonlocal_tests_quality COMPILED_PIPELINES test_quality_real_data)
+  target_link_libraries(nonlocal_tests_quality PRIVATE nonlocal_support)
 endif()
 
 # The installed package, used by an outside project through find_package(); with the Python

@@ -11,6 +11,7 @@ add_executable(nonlocal_smooth
   src/smooth_parallel.cpp)
 target_link_libraries(nonlocal_smooth PRIVATE nonlocal_command_line CGAL_nonlocal_smoothing nonlocal_support)
 nonlocal_use_precompiled_headers(nonlocal_smooth)
+nonlocal_use_compiled_pipelines(nonlocal_smooth)
 install(TARGETS nonlocal_smooth RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The main job's helpers (tools/main_job.sh): not installed.

@@ -9,6 +9,7 @@ target_include_directories(nonlocal_stability_benchmark PRIVATE
 target_compile_definitions(nonlocal_stability_benchmark PRIVATE
   NONLOCAL_MESH_DIR="${NONLOCAL_MESH_DIR}" NONLOCAL_PUNET_DATA_DIR="${NONLOCAL_PUNET_DATA_DIR}")
 nonlocal_use_precompiled_headers(nonlocal_stability_benchmark)
+nonlocal_use_compiled_pipelines(nonlocal_stability_benchmark)
 
 if(NONLOCAL_BUILD_TESTS)
   # One PUNet cloud (when the data is there) and one scan at a quarter of the rays; --check fails on

@@ -18,7 +18,7 @@
 #include <CGAL/Nonlocal_smoothing/support/punet_protocol.h>
 #include <CGAL/Nonlocal_smoothing/support/smoothing_options.h>
 #include <CGAL/jet_smooth_point_set.h>
-#include <CGAL/nonlocal_position_smooth_point_set.h>
+#include <CGAL/Nonlocal_smoothing/support/compiled_pipelines.h>
 #include <CGAL/version.h>
 
 #include <algorithm>

@@ -7,7 +7,7 @@
 #include "smooth_rows.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/nonlocal_position_smooth_point_set.h>
+#include <CGAL/Nonlocal_smoothing/support/compiled_pipelines.h>
 #include <CGAL/Nonlocal_smoothing/support/optional_parameter.h>
 
 #include <boost/property_map/property_map.hpp>

@@ -9,7 +9,7 @@
 #include <nonlocal_smooth_tool/smooth.h>
 #include <nonlocal_smooth_tool/io.h>
 
-#include <CGAL/nonlocal_position_smooth_point_set_in_tiles.h>
+#include <CGAL/Nonlocal_smoothing/support/compiled_pipelines.h>
 
 #include <pybind11/stl.h>
 

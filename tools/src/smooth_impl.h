@@ -6,7 +6,7 @@
 
 #include <nonlocal_smooth_tool/smooth.h>
 
-#include <CGAL/nonlocal_position_smooth_point_set_in_tiles.h>
+#include <CGAL/Nonlocal_smoothing/support/compiled_pipelines.h>
 #include <CGAL/Nonlocal_smoothing/support/smooth_with_options.h>
 
 namespace nonlocal_smooth_tool {

@@ -19,6 +19,7 @@ endforeach()
 # The tool's run in tiles equals the library's (tools/test/test_tiled_tool.cpp).
 add_executable(test_tiled_tool test_tiled_tool.cpp)
 target_link_libraries(test_tiled_tool PRIVATE CGAL_nonlocal_smoothing)
+nonlocal_use_compiled_pipelines(test_tiled_tool)
 target_include_directories(test_tiled_tool PRIVATE ${PROJECT_SOURCE_DIR}/test)
 add_test(NAME tool_tiled_run COMMAND sh -c
          "rm -rf '${_work}/tiled' && mkdir -p '${_work}/tiled' && exec '$<TARGET_FILE:test_tiled_tool>' '$<TARGET_FILE:nonlocal_smooth>' '${_work}/tiled'")

@@ -7,7 +7,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/read_ply_points.h>
 #include <CGAL/IO/write_ply_points.h>
-#include <CGAL/nonlocal_position_smooth_point_set_in_tiles.h>
+#include <CGAL/Nonlocal_smoothing/support/compiled_pipelines.h>
 
 #include "test_support.h"
 

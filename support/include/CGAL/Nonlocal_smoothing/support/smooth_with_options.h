@@ -11,7 +11,7 @@
 #include <CGAL/Nonlocal_smoothing/support/optional_parameter.h>
 #include <CGAL/Nonlocal_smoothing/support/smoothing_options.h>
 
-#include <CGAL/nonlocal_position_smooth_point_set.h>
+#include <CGAL/Nonlocal_smoothing/support/compiled_pipelines.h>
 
 #include <functional>
 
