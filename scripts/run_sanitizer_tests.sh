@@ -25,7 +25,10 @@ bash "$ROOT/scripts/install_packages.sh" "${PACKAGES[@]}"
 
 SANITIZE="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 # Ninja builds the listed targets side by side; the Makefile generator would build them one by one.
-cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# -O1 -g1 (NDEBUG, as in the tests' Release build): the optimisation AddressSanitizer's manual
+# suggests, and the line tables its stack traces need; it compiles in about half the CPU time of
+# RelWithDebInfo's -O2 -g (the pipelines: 42 s against 78 s), and the tests run about 20% longer.
+cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="$SANITIZE" \
   -DCMAKE_EXE_LINKER_FLAGS="$SANITIZE" -DCMAKE_SHARED_LINKER_FLAGS="$SANITIZE" \
   -DNONLOCAL_BUILD_TESTS=ON -DNONLOCAL_BUILD_TOOLS=ON \
