@@ -1,8 +1,11 @@
 # Support code shared by tests, benchmarks and tools: mesh sampling, noise, metrics.
-# Not part of the installed package.
-add_library(nonlocal_support INTERFACE)
-target_include_directories(nonlocal_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(nonlocal_support INTERFACE CGAL_nonlocal_smoothing)
+# Not part of the installed package. Compiled once (src/mesh_sampling.cpp, src/metrics.cpp): CGAL's
+# mesh readers, face triangulation and AABB tree then stay out of the programs that use them.
+# Position-independent, for the Python module (through nonlocal_smoothing_options).
+add_library(nonlocal_support STATIC src/mesh_sampling.cpp src/metrics.cpp)
+set_target_properties(nonlocal_support PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(nonlocal_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(nonlocal_support PUBLIC CGAL_nonlocal_smoothing)
 
 # The command-line options of the algorithm's parameters, shared by the tool and the benchmark
 # programs (smoothing_options.h) and by the Python module's command line; only they need

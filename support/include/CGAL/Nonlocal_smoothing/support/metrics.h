@@ -10,18 +10,7 @@
 
 #include <CGAL/Nonlocal_smoothing/support/mesh_sampling.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/for_each.h>
-
-#include <algorithm>
-#include <cmath>
 #include <cstddef>
-#include <numeric>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,119 +22,34 @@ namespace internal {
 
 // Distances (unsquared, ascending) from each query to its min(k, |reference|) nearest reference
 // points, row-major: row i holds the distances of queries[i].
-inline std::vector<double> k_nearest_distances(const std::vector<Point_3>& reference,
-                                               const std::vector<Point_3>& queries,
-                                               std::size_t k, std::size_t& k_used)
-{
-  if(reference.empty() || k == 0)
-    throw std::invalid_argument("metrics: empty point set");
-  using Traits = CGAL::Search_traits_3<Kernel>;
-  using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
-  using Tree = Search::Tree;
+std::vector<double> k_nearest_distances(const std::vector<Point_3>& reference,
+                                        const std::vector<Point_3>& queries,
+                                        std::size_t k, std::size_t& k_used);
 
-  k_used = (std::min)(k, reference.size());
-  Tree tree(reference.begin(), reference.end());
-  tree.build(); // before the (possibly parallel) const queries
-  std::vector<double> distances(queries.size() * k_used);
-  std::vector<std::size_t> indices(queries.size());
-  std::iota(indices.begin(), indices.end(), std::size_t(0));
-  const std::size_t ku = k_used;
-  CGAL::for_each<CGAL::Parallel_if_available_tag>(indices, [&](std::size_t i) {
-    Search search(tree, queries[i], static_cast<unsigned int>(ku));
-    std::size_t j = 0;
-    for(auto it = search.begin(); it != search.end() && j < ku; ++it, ++j)
-      distances[i * ku + j] = std::sqrt(it->second);
-    return true;
-  });
-  return distances;
-}
-
-inline void check_not_empty(const std::vector<Point_3>& a, const std::vector<Point_3>& b, const char* what)
-{
-  if(a.empty() || b.empty())
-    throw std::invalid_argument(std::string(what) + ": empty point set");
-}
+void check_not_empty(const std::vector<Point_3>& a, const std::vector<Point_3>& b, const char* what);
 
 } // namespace internal
 
 /// Chamfer distance, the paper's equation: mean over `gt` of the squared distance to the nearest
 /// point of `result`, plus mean over `result` of the squared distance to the nearest point of `gt`.
-inline double chamfer_distance(const std::vector<Point_3>& gt, const std::vector<Point_3>& result)
-{
-  internal::check_not_empty(gt, result, "chamfer_distance");
-  std::size_t k;
-  const std::vector<double> to_result = internal::k_nearest_distances(result, gt, 1, k);
-  const std::vector<double> to_gt = internal::k_nearest_distances(gt, result, 1, k);
-  double a = 0, b = 0;
-  for(double d : to_result)
-    a += d * d;
-  for(double d : to_gt)
-    b += d * d;
-  return a / double(gt.size()) + b / double(result.size());
-}
+double chamfer_distance(const std::vector<Point_3>& gt, const std::vector<Point_3>& result);
 
 /// MSE10 as Pointfilter's public evaluation script computes it: for each point of `result`, the
 /// mean (unsquared) distance to its 10 nearest points of `gt`, averaged over `result`.
 /// (Uses all of `gt` if it has fewer than 10 points.)
-inline double mse10(const std::vector<Point_3>& gt, const std::vector<Point_3>& result)
-{
-  internal::check_not_empty(gt, result, "mse10");
-  std::size_t k;
-  const std::vector<double> d = internal::k_nearest_distances(gt, result, 10, k);
-  return std::accumulate(d.begin(), d.end(), 0.) / double(d.size());
-}
+double mse10(const std::vector<Point_3>& gt, const std::vector<Point_3>& result);
 
 /// MSE10 as printed in the paper: for each point of `gt`, the mean squared distance to its 10
 /// nearest points of `result`, averaged over `gt`.
-inline double mse10_paper(const std::vector<Point_3>& gt, const std::vector<Point_3>& result)
-{
-  internal::check_not_empty(gt, result, "mse10_paper");
-  std::size_t k;
-  const std::vector<double> d = internal::k_nearest_distances(result, gt, 10, k);
-  double s = 0;
-  for(double x : d)
-    s += x * x;
-  return s / double(d.size());
-}
+double mse10_paper(const std::vector<Point_3>& gt, const std::vector<Point_3>& result);
 
 /// The nearest-rank `q`-quantile (`q` in (0,1]): the smallest value v such that at least
 /// a fraction `q` of `values` are <= v.
-inline double percentile(std::vector<double> values, double q)
-{
-  if(values.empty())
-    throw std::invalid_argument("percentile: no values");
-  if(!(q > 0 && q <= 1))
-    throw std::invalid_argument("percentile: q must be in (0,1]");
-  std::size_t rank = static_cast<std::size_t>(std::ceil(q * double(values.size())));
-  rank = (std::max)(rank, std::size_t(1));
-  std::nth_element(values.begin(), values.begin() + (rank - 1), values.end());
-  return values[rank - 1];
-}
+double percentile(std::vector<double> values, double q);
 
 /// Distance of each point to the surface of the triangle mesh `mesh` (AABB tree).
-inline std::vector<double> point_to_surface_distances(const Surface_mesh& mesh,
-                                                      const std::vector<Point_3>& points)
-{
-  if(faces(mesh).empty())
-    throw std::invalid_argument("point_to_surface_distances: the mesh has no face");
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Surface_mesh>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive> >;
-  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
-  tree.build();
-  tree.accelerate_distance_queries();
-  std::vector<double> distances(points.size());
-  if(points.empty())
-    return distances;
-  // The first query builds the internal search structure, before any parallel query.
-  distances[0] = std::sqrt(tree.squared_distance(points[0]));
-  std::vector<std::size_t> indices(points.size());
-  std::iota(indices.begin(), indices.end(), std::size_t(0));
-  CGAL::for_each<CGAL::Parallel_if_available_tag>(indices, [&](std::size_t i) {
-    distances[i] = std::sqrt(tree.squared_distance(points[i]));
-    return true;
-  });
-  return distances;
-}
+std::vector<double> point_to_surface_distances(const Surface_mesh& mesh,
+                                               const std::vector<Point_3>& points);
 
 /// Summary of point-to-surface distances.
 struct Surface_distance
@@ -155,17 +59,7 @@ struct Surface_distance
   double max = 0;
 };
 
-inline Surface_distance point_to_surface_distance(const Surface_mesh& mesh, const std::vector<Point_3>& points)
-{
-  if(points.empty())
-    throw std::invalid_argument("point_to_surface_distance: no points");
-  const std::vector<double> d = point_to_surface_distances(mesh, points);
-  Surface_distance s;
-  s.mean = std::accumulate(d.begin(), d.end(), 0.) / double(d.size());
-  s.max = *std::max_element(d.begin(), d.end());
-  s.p95 = percentile(d, 0.95);
-  return s;
-}
+Surface_distance point_to_surface_distance(const Surface_mesh& mesh, const std::vector<Point_3>& points);
 
 /// Every metric of the benchmark at once.
 struct Scores
@@ -176,15 +70,7 @@ struct Scores
   Surface_distance to_surface;
 };
 
-inline Scores evaluate(const std::vector<Point_3>& gt, const Surface_mesh& mesh, const std::vector<Point_3>& result)
-{
-  Scores s;
-  s.chamfer = chamfer_distance(gt, result);
-  s.mse10 = mse10(gt, result);
-  s.mse10_paper = mse10_paper(gt, result);
-  s.to_surface = point_to_surface_distance(mesh, result);
-  return s;
-}
+Scores evaluate(const std::vector<Point_3>& gt, const Surface_mesh& mesh, const std::vector<Point_3>& result);
 
 } // namespace support
 } // namespace Nonlocal_smoothing
