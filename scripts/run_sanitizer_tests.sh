@@ -25,14 +25,17 @@ bash "$ROOT/scripts/install_packages.sh" "${PACKAGES[@]}"
 
 SANITIZE="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 # Ninja builds the listed targets side by side; the Makefile generator would build them one by one.
-cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# -O1 -g1 (NDEBUG, as in the tests' Release build): the optimisation AddressSanitizer's manual
+# suggests, and the line tables its stack traces need; it compiles in about half the CPU time of
+# RelWithDebInfo's -O2 -g (the pipelines: 42 s against 78 s), and the tests run about 20% longer.
+cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="$SANITIZE" \
   -DCMAKE_EXE_LINKER_FLAGS="$SANITIZE" -DCMAKE_SHARED_LINKER_FLAGS="$SANITIZE" \
   -DNONLOCAL_BUILD_TESTS=ON -DNONLOCAL_BUILD_TOOLS=ON \
   -DNONLOCAL_BUILD_EXAMPLES=OFF -DNONLOCAL_BUILD_BENCHMARKS=OFF -DNONLOCAL_BUILD_DEMO_PLUGIN=OFF
 # Only what the run needs: not the header-compilation check (no code to run), the quality test or
 # the main job's helpers. Every other target of the build is a test, the tool or their libraries.
-SKIP='^(all|clean|depend|edit_cache|rebuild_cache|install|install/local|install/strip|list_install_components|test|nonlocal_header_check|test_quality_real_data|make_default_input|evaluate_smoothing|make_noisy_ply|nonlocal_tiled_vs_single)$'
+SKIP='^(all|clean|depend|edit_cache|rebuild_cache|install|install/local|install/strip|list_install_components|test|nonlocal_header_check|nonlocal_tests_quality|make_default_input|evaluate_smoothing|make_noisy_ply|nonlocal_tiled_vs_single)$'
 mapfile -t TARGETS < <(cmake --build "$BUILD" --target help | sed -n 's/^\([^ :/]*\): phony$/\1/p' | grep -v '\.a$' | grep -E -v "$SKIP")
 cmake --build "$BUILD" -j "$JOBS" --target "${TARGETS[@]}"
 echo "sanitizer build done after $(( $(date +%s) - start )) s"
