@@ -58,6 +58,9 @@ class CMake_build_ext(build_ext):
             "-DNONLOCAL_BUILD_BENCHMARKS=OFF",
             "-DNONLOCAL_BUILD_TOOLS=OFF",
             "-DNONLOCAL_BUILD_DEMO_PLUGIN=OFF",
+            # One program: nothing to share, and the module's translation units instantiate each
+            # pipeline once anyway (cmake/NonlocalCompiledPipelines.cmake).
+            "-DNONLOCAL_COMPILE_PIPELINES_ONCE=OFF",
             "-DPython_EXECUTABLE=" + sys.executable,
         ] + os.environ.get("NONLOCAL_CMAKE_ARGS", "").split()
         subprocess.run(configure, check=True)

@@ -34,7 +34,7 @@ target_compile_definitions(nonlocal_quality_benchmark PRIVATE
   NONLOCAL_MESH_DIR="${NONLOCAL_MESH_DIR}" NONLOCAL_BENCHMARK_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(nonlocal_speed_benchmark speed_benchmark.cpp)
-target_link_libraries(nonlocal_speed_benchmark PRIVATE nonlocal_smoothing_options)
+target_link_libraries(nonlocal_speed_benchmark PRIVATE nonlocal_smoothing_options nonlocal_support)
 target_include_directories(nonlocal_speed_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(nonlocal_speed_benchmark PRIVATE NONLOCAL_MESH_DIR="${NONLOCAL_MESH_DIR}")
 
@@ -45,7 +45,7 @@ target_compile_definitions(nonlocal_tiled_vs_single PRIVATE NONLOCAL_MESH_DIR="$
 
 # The input of benchmark/run_tiled.sh.
 add_executable(make_noisy_ply make_noisy_ply.cpp)
-target_link_libraries(make_noisy_ply PRIVATE nonlocal_io)
+target_link_libraries(make_noisy_ply PRIVATE nonlocal_io nonlocal_support)
 
 # Not on nonlocal_benchmark_pcl: PCL's headers and flags.
 nonlocal_use_precompiled_headers(nonlocal_benchmark_runners nonlocal_quality_benchmark nonlocal_speed_benchmark

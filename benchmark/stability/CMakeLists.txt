@@ -3,7 +3,7 @@
 get_directory_property(NONLOCAL_PUNET_DATA_DIR DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/../punet
                        DEFINITION NONLOCAL_PUNET_DATA_DIR)
 add_executable(nonlocal_stability_benchmark stability_benchmark.cpp)
-target_link_libraries(nonlocal_stability_benchmark PRIVATE nonlocal_smoothing_options)
+target_link_libraries(nonlocal_stability_benchmark PRIVATE nonlocal_smoothing_options nonlocal_support)
 target_include_directories(nonlocal_stability_benchmark PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/../include ${CMAKE_CURRENT_SOURCE_DIR}/../scanner)
 target_compile_definitions(nonlocal_stability_benchmark PRIVATE
