@@ -2,7 +2,7 @@
 #
 # Every translation unit that calls a public function would otherwise instantiate them itself (8 to
 # 10 s of CPU each, g++ 12, -O3; more under the sanitizers); the package's tests, tool, Python module
-# and benchmark programs have about twenty such translation units.
+# and benchmark programs have fifteen such translation units.
 #
 #   nonlocal_use_compiled_pipelines(target...)
 #     The targets link nonlocal_compiled_pipelines and get CGAL_NONLOCAL_SMOOTHING_COMPILED_PIPELINES;
